@@ -1,0 +1,27 @@
+"""hapnb: active haptic object identification.
+
+A robot hand grasps an object at known poses; ``hapnb`` decides where to grasp
+next so that the object is identified in as few grasps as possible.
+
+Modules
+-------
+datasets
+    Loaders for the published data in ``data/external``.
+information
+    Binary entropy, the information gain G(o_i, p_j) of Xia et al. (2021),
+    MIG/AIG and the pose choice of their Algorithm 1.
+identification
+    The identification loops (Algorithms 1 and 2) and the accuracy and
+    efficiency procedures (Algorithms 3 and 4).
+references
+    Exact references: the random baseline's expected grasps and the
+    minimum-expected-grasps adaptive policy.
+plotting, results, paths, pipeline
+    Figures, atomic result files, project paths, notebook execution.
+"""
+
+from __future__ import annotations
+
+__version__ = "0.1.0"
+
+__all__ = ["__version__"]

@@ -1,0 +1,258 @@
+"""Information measures of Xia et al. (2021), section 2.2.1.
+
+For a candidate set of N objects and a pose p_j, object o_i is cast as the
+binary variable O_oi = {o_i, not o_i} with p(o_i) = 1/N (eqs. 4-6), and the
+pose's outcome is the grasp cluster C_pj (eq. 7). With d the number of
+candidates that share o_i's cluster at p_j, eqs. 8-10 reduce the gain of
+eq. 11 to
+
+    G(o_i, p_j) = H_b(1/N) - (d / N) * H_b(1/d),
+
+where H_b is the binary entropy in bits: only the cluster that o_i falls in
+carries uncertainty; every other cluster rules o_i out with certainty. The
+gain therefore depends on (N, d) alone, which this module exploits: it counts
+cluster sizes once per pose (one ``bincount`` over the label matrix) and looks
+the gains up in a table of N + 1 values, so no Python loop visits objects.
+
+The pose choice of Algorithm 1 takes the largest minimum gain (MIG), then the
+largest average gain (AIG), then the lowest pose index. Both are compared
+with the absolute tolerance :data:`TIE_TOLERANCE` (1e-12 bits), far below the
+smallest non-zero gap between distinct values on tables of this size and far
+above floating-point round-off, so ties are exact ties of the underlying
+rationals and logarithms, never ties of the 2-decimal values the paper prints.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+from scipy.special import entr, xlogy
+
+__all__ = [
+    "TIE_TOLERANCE",
+    "binary_entropy",
+    "choose_pose_ig",
+    "encode_labels",
+    "information_gain",
+    "pose_gain_summary",
+]
+
+TIE_TOLERANCE = 1e-12
+_LN2 = np.log(2.0)
+
+
+def binary_entropy(p: npt.ArrayLike) -> np.ndarray:
+    """Binary entropy H_b(p) = -p log2 p - (1 - p) log2 (1 - p), in bits (eq. 6).
+
+    Parameters
+    ----------
+    p : array-like
+        Probabilities in [0, 1].
+
+    Returns
+    -------
+    ndarray
+        H_b(p), elementwise, with 0 log 0 = 0 exactly.
+
+    Raises
+    ------
+    ValueError
+        If any probability lies outside [0, 1] or is NaN.
+
+    Examples
+    --------
+    >>> float(binary_entropy(0.5))
+    1.0
+    """
+    p = np.asarray(p, dtype=float)
+    if np.any(~((p >= 0) & (p <= 1))):
+        bad = p[~((p >= 0) & (p <= 1))].ravel()[0]
+        raise ValueError(f"probabilities must lie in [0, 1]; got {bad!r}")
+    return (entr(p) + entr(1.0 - p)) / _LN2
+
+
+def encode_labels(labels: npt.ArrayLike) -> tuple[np.ndarray, int]:
+    """Map a label matrix to dense non-negative integer codes.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        Cluster ids (any hashable, sortable values; integers are kept as they
+        are when they are already small and non-negative).
+
+    Returns
+    -------
+    codes : ndarray of shape (n_objects, n_poses), dtype intp
+        Codes in ``[0, n_codes)``; equal labels get equal codes.
+    n_codes : int
+        One more than the largest code.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` is not two-dimensional or is empty.
+    """
+    arr = np.asarray(labels)
+    if arr.ndim != 2:
+        raise ValueError(f"labels must be a 2-D (objects x poses) table; got shape {arr.shape}")
+    if arr.size == 0:
+        raise ValueError(f"labels table is empty (shape {arr.shape})")
+    if np.issubdtype(arr.dtype, np.integer):
+        lo, hi = int(arr.min()), int(arr.max())
+        if lo >= 0 and hi < arr.size + 1024:
+            return arr.astype(np.intp, copy=False), hi + 1
+    _, inverse = np.unique(arr, return_inverse=True)
+    codes = inverse.reshape(arr.shape).astype(np.intp)
+    return codes, int(codes.max()) + 1
+
+
+def _gain_by_cluster_size(n: int) -> np.ndarray:
+    """G as a function of the cluster size d = 0..n for n candidates (d = 0 unused)."""
+    d = np.arange(n + 1, dtype=float)
+    # (d / n) * H_b(1/d) = (d log2 d - (d - 1) log2 (d - 1)) / n
+    spread = (xlogy(d, d) - xlogy(d - 1, d - 1)) / (n * _LN2)
+    spread[0] = 0.0
+    gain = float(binary_entropy(1.0 / n)) - spread
+    gain[0] = 0.0
+    return np.maximum(gain, 0.0)
+
+
+def _pose_cluster_counts(codes: np.ndarray, n_codes: int) -> np.ndarray:
+    """Number of candidates in each cluster at each pose, shape (n_poses, n_codes).
+
+    Assumes ``codes`` is a valid (N, n_poses) code matrix with codes < n_codes.
+    """
+    n_poses = codes.shape[1]
+    flat = codes + (np.arange(n_poses, dtype=np.intp) * n_codes)
+    return np.bincount(flat.ravel(), minlength=n_poses * n_codes).reshape(n_poses, n_codes)
+
+
+def _candidate_codes(
+    labels: npt.ArrayLike, candidates: npt.ArrayLike | None
+) -> tuple[np.ndarray, int]:
+    codes, n_codes = encode_labels(labels)
+    if candidates is None:
+        return codes, n_codes
+    idx = np.asarray(candidates)
+    if idx.dtype == bool:
+        if idx.shape != (codes.shape[0],):
+            raise ValueError(
+                f"candidate mask has shape {idx.shape}; expected ({codes.shape[0]},)"
+            )
+        idx = np.flatnonzero(idx)
+    elif idx.size and (idx.min() < 0 or idx.max() >= codes.shape[0]):
+        raise ValueError(
+            f"candidate index out of range 0..{codes.shape[0] - 1}: "
+            f"{idx[(idx < 0) | (idx >= codes.shape[0])][0]}"
+        )
+    if idx.size == 0:
+        raise ValueError("the candidate set is empty")
+    return codes[idx], n_codes
+
+
+def information_gain(
+    labels: npt.ArrayLike, candidates: npt.ArrayLike | None = None
+) -> np.ndarray:
+    """Information gain G(o_i, p_j) of eq. 11 for every candidate and pose.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        Cluster id of each object at each pose (Table 1).
+    candidates : array-like of int or bool, optional
+        The remaining objects (indices into the rows, or a boolean mask); all
+        objects by default.
+
+    Returns
+    -------
+    ndarray of shape (n_candidates, n_poses)
+        G(o_i, p_j) in bits, rows in the order of ``candidates``.
+
+    Examples
+    --------
+    Two objects that differ at the second pose only:
+
+    >>> information_gain([[0, 0], [0, 1]]).tolist()
+    [[0.0, 1.0], [0.0, 1.0]]
+    """
+    codes, n_codes = _candidate_codes(labels, candidates)
+    n = codes.shape[0]
+    counts = _pose_cluster_counts(codes, n_codes)
+    sizes = np.take_along_axis(counts, codes.T, axis=1).T
+    return _gain_by_cluster_size(n)[sizes]
+
+
+def pose_gain_summary(
+    labels: npt.ArrayLike, candidates: npt.ArrayLike | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Minimum (MIG) and average (AIG) information gain over candidates, per pose.
+
+    Computed from the cluster sizes alone, without forming the
+    (n_candidates, n_poses) gain matrix: MIG is the gain of the largest
+    cluster, AIG the size-weighted mean of the gains of all clusters
+    (Algorithm 1, lines 9-13).
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        Cluster id of each object at each pose.
+    candidates : array-like of int or bool, optional
+        The remaining objects; all by default.
+
+    Returns
+    -------
+    mig, aig : ndarray of shape (n_poses,)
+        Minimum and average of G(o_i, p_j) over the candidates.
+    """
+    codes, n_codes = _candidate_codes(labels, candidates)
+    n = codes.shape[0]
+    counts = _pose_cluster_counts(codes, n_codes)
+    gain = _gain_by_cluster_size(n)
+    mig = gain[counts.max(axis=1)]
+    aig = (counts * gain[counts]).sum(axis=1) / n
+    return mig, aig
+
+
+def choose_pose_ig(
+    labels: npt.ArrayLike,
+    candidates: npt.ArrayLike | None = None,
+    available: npt.ArrayLike | None = None,
+    *,
+    tol: float = TIE_TOLERANCE,
+) -> int | None:
+    """The pose of Algorithm 1: largest MIG, then largest AIG, then lowest index.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        Cluster id of each object at each pose.
+    candidates : array-like of int or bool, optional
+        The remaining objects; all by default.
+    available : array-like of bool of shape (n_poses,), optional
+        Poses that may be chosen (for instance those not grasped yet); all by
+        default. A pose already grasped has zero gain for every remaining
+        candidate, so excluding it changes nothing unless no pose is
+        informative.
+    tol : float, default=1e-12
+        Absolute tolerance, in bits, within which two MIG (or AIG) values tie.
+
+    Returns
+    -------
+    int or None
+        Column index of the chosen pose, or ``None`` when no available pose
+        tells any two candidates apart (every MIG is zero).
+    """
+    mig, aig = pose_gain_summary(labels, candidates)
+    if available is not None:
+        mask = np.asarray(available, dtype=bool)
+        if mask.shape != mig.shape:
+            raise ValueError(f"available has shape {mask.shape}; expected {mig.shape}")
+        mig = np.where(mask, mig, -np.inf)
+        aig = np.where(mask, aig, -np.inf)
+    best_mig = mig.max()
+    if not best_mig > tol:
+        return None
+    tied = mig >= best_mig - tol
+    aig_tied = np.where(tied, aig, -np.inf)
+    best = aig_tied >= aig_tied.max() - tol
+    return int(np.flatnonzero(best)[0])

@@ -1,0 +1,176 @@
+"""Figures for the notebooks and reports.
+
+Every function takes the table it draws and returns the matplotlib
+``Figure``; none of them reads or writes files. Each figure carries a
+``source`` note in its lower-left corner saying where its data came from
+(published table or the project's simulator).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import matplotlib as mpl
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+__all__ = ["plot_gain_heatmap", "plot_grasps_per_object", "plot_label_heatmap"]
+
+
+def _add_source(fig: Figure, source: str) -> None:
+    fig.text(0.01, 0.005, source, ha="left", va="bottom", fontsize=7, color="0.35")
+
+
+def _cell_text_colours(rgba: np.ndarray) -> np.ndarray:
+    luminance = 0.2126 * rgba[..., 0] + 0.7152 * rgba[..., 1] + 0.0722 * rgba[..., 2]
+    return np.where(luminance > 0.5, "black", "white")
+
+
+def plot_label_heatmap(
+    labels: pd.DataFrame,
+    *,
+    title: str = "Object descriptions: grasp cluster at each pose",
+    source: str = "Data: published Table 1, Xia et al. (2021)",
+) -> Figure:
+    """Heat map of a label table, one cell per (object, pose), ids written in.
+
+    Parameters
+    ----------
+    labels : DataFrame of shape (n_objects, n_poses)
+        Cluster ids; index objects, columns poses.
+    title, source : str
+        Title and data-source note.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    values = labels.to_numpy()
+    _, codes = np.unique(values, return_inverse=True)
+    codes = codes.reshape(values.shape)
+    n_codes = int(codes.max()) + 1
+    # Spread neighbouring ids over the colour map so that equal ids stand out.
+    order = (np.arange(n_codes) * 0.618034) % 1.0
+    cmap = mpl.colormaps["turbo"]
+    rgba = cmap(order[codes])
+    n_obj, n_pose = values.shape
+    fig = Figure(figsize=(0.5 * n_pose + 2.0, 0.32 * n_obj + 1.6), layout="constrained")
+    ax = fig.add_subplot()
+    ax.imshow(rgba, aspect="auto", interpolation="nearest")
+    text_colours = _cell_text_colours(rgba)
+    for i in range(n_obj):
+        for j in range(n_pose):
+            ax.text(j, i, str(values[i, j]), ha="center", va="center", fontsize=7,
+                    color=text_colours[i, j])
+    ax.set_xticks(range(n_pose), [str(c) for c in labels.columns])
+    ax.set_yticks(range(n_obj), [str(r) for r in labels.index])
+    ax.set_xlabel("pose")
+    ax.set_ylabel("object")
+    ax.set_title(title)
+    _add_source(fig, source)
+    return fig
+
+
+def plot_gain_heatmap(
+    gain: pd.DataFrame,
+    *,
+    title: str = "Information gain G(o_i, p_j) at the first iteration (bits)",
+    source: str = "Computed from the published Table 1, Xia et al. (2021)",
+    decimals: int = 2,
+) -> Figure:
+    """Heat map of an (objects x poses) gain table, values written in.
+
+    Parameters
+    ----------
+    gain : DataFrame
+        Rows objects (and optionally ``AIG``/``MIG``), columns poses.
+    title, source : str
+        Title and data-source note.
+    decimals : int, default=2
+        Decimals written in the cells.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    values = gain.to_numpy(dtype=float)
+    n_row, n_col = values.shape
+    fig = Figure(figsize=(0.55 * n_col + 2.2, 0.32 * n_row + 1.6), layout="constrained")
+    ax = fig.add_subplot()
+    image = ax.imshow(values, aspect="auto", cmap="viridis", interpolation="nearest")
+    rgba = image.cmap(image.norm(values))
+    colours = _cell_text_colours(rgba)
+    for i in range(n_row):
+        for j in range(n_col):
+            ax.text(j, i, f"{values[i, j]:.{decimals}f}", ha="center", va="center",
+                    fontsize=6.5, color=colours[i, j])
+    ax.set_xticks(range(n_col), [str(c).removeprefix("pose_") for c in gain.columns])
+    ax.set_yticks(range(n_row), [str(r) for r in gain.index])
+    ax.set_xlabel("pose")
+    ax.set_ylabel("object")
+    ax.set_title(title)
+    fig.colorbar(image, ax=ax, label="bits", shrink=0.6)
+    _add_source(fig, source)
+    return fig
+
+
+def plot_grasps_per_object(
+    grasps: pd.DataFrame,
+    *,
+    bars: Sequence[tuple[str, str]],
+    spread: dict[str, str] | None = None,
+    markers: Sequence[tuple[str, str]] = (),
+    limit: tuple[str, float] | None = None,
+    title: str = "Grasps to identify each object",
+    source: str = "Data: published Table 1, Xia et al. (2021)",
+) -> Figure:
+    """Grouped bars of grasps per object, with optional spread, markers and a limit line.
+
+    Parameters
+    ----------
+    grasps : DataFrame
+        One row per object, column ``object`` and the columns named below.
+    bars : sequence of (column, label)
+        Columns drawn as bars, side by side.
+    spread : dict, optional
+        Maps a bar column to a column of standard deviations drawn as error bars.
+    markers : sequence of (column, label)
+        Columns drawn as point markers over the bars.
+    limit : (label, value), optional
+        A horizontal line, e.g. the optimal policy's average.
+    title, source : str
+        Title and data-source note.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    spread = spread or {}
+    n = len(grasps)
+    x = np.arange(n)
+    width = 0.8 / max(len(bars), 1)
+    fig = Figure(figsize=(max(7.0, 0.42 * n + 2), 4.8), layout="constrained")
+    ax = fig.add_subplot()
+    colours = mpl.colormaps["tab10"].colors
+    for k, (column, label) in enumerate(bars):
+        offset = (k - (len(bars) - 1) / 2) * width
+        err = grasps[spread[column]] if column in spread else None
+        mean = grasps[column].mean()
+        ax.bar(x + offset, grasps[column], width, yerr=err, capsize=2, color=colours[k],
+               label=f"{label} (mean {mean:.2f})", error_kw={"elinewidth": 0.8})
+    for k, (column, label) in enumerate(markers):
+        mean = grasps[column].mean()
+        ax.plot(x, grasps[column], ls="none", marker="_D"[k % 2], ms=7, mew=1.6,
+                color=colours[len(bars) + k], label=f"{label} (mean {mean:.2f})")
+    if limit is not None:
+        ax.axhline(limit[1], color="black", ls="--", lw=1, label=f"{limit[0]} ({limit[1]:.2f})")
+    ax.set_xticks(x, [str(o) for o in grasps["object"]])
+    ax.set_xlabel("object")
+    ax.set_ylabel("grasps")
+    ax.set_xlim(-0.6, n - 0.4)
+    ax.set_title(title)
+    fig.legend(fontsize=8, loc="outside right upper", frameon=False)
+    ax.grid(axis="y", alpha=0.3)
+    _add_source(fig, source)
+    return fig

@@ -1,0 +1,271 @@
+"""Exact references that Xia et al. (2021) do not report.
+
+* :func:`expected_random_grasps`: the expected number of grasps of the random
+  baseline (Algorithm 2) for each object, computed exactly (as a rational
+  number), with no Monte Carlo.
+* :func:`optimal_policy`: the adaptive policy that minimises the average
+  number of grasps over the objects (uniform prior), found by exhaustive
+  dynamic programming over the candidate sets it can reach.
+
+Both assume exact measurements (Scenario 1): the presented object is never
+eliminated.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from fractions import Fraction
+from math import comb
+
+import numpy as np
+import numpy.typing as npt
+
+from .information import encode_labels
+
+__all__ = [
+    "OptimalPolicy",
+    "expected_random_grasps",
+    "optimal_policy",
+    "random_grasps_distribution",
+]
+
+_MAX_POSES_RANDOM = 20
+
+
+def _separating_counts(codes: np.ndarray) -> np.ndarray:
+    """s_k for every object: k-subsets of poses that separate it from all others.
+
+    Returns an int array of shape (n_objects, n_poses + 1). Assumes a valid
+    code matrix with at most ``_MAX_POSES_RANDOM`` poses.
+    """
+    n_objects, n_poses = codes.shape
+    weights = np.left_shift(1, np.arange(n_poses, dtype=np.int64))
+    subsets = np.arange(1 << n_poses, dtype=np.int64)
+    subset_size = np.zeros(subsets.size, dtype=np.int64)
+    for bit in range(n_poses):
+        subset_size += (subsets >> bit) & 1
+    counts = np.zeros((n_objects, n_poses + 1), dtype=np.int64)
+    for obj in range(n_objects):
+        masks = np.delete(((codes != codes[obj]) * weights).sum(axis=1), obj)
+        separating = np.ones(subsets.size, dtype=bool)
+        for mask in np.unique(masks):
+            separating &= (subsets & mask) != 0
+        counts[obj] = np.bincount(subset_size[separating], minlength=n_poses + 1)
+    return counts
+
+
+def _checked_codes_for_random(labels: npt.ArrayLike) -> np.ndarray:
+    codes, _ = encode_labels(labels)
+    if codes.shape[1] > _MAX_POSES_RANDOM:
+        raise ValueError(
+            f"exact enumeration needs at most {_MAX_POSES_RANDOM} poses; got {codes.shape[1]}"
+        )
+    return codes
+
+
+def random_grasps_distribution(labels: npt.ArrayLike) -> np.ndarray:
+    """Exact distribution of the random baseline's number of grasps, per object.
+
+    The baseline (Algorithm 2) grasps poses in a uniformly random order
+    without repeats and stops once the presented object is the only candidate
+    left, or no pose is left. Its first k poses form a uniformly random
+    k-subset, so with T the number of grasps,
+
+        P(T > k) = 1 - s_k / C(n, k),   k = 0 .. n - 1,
+
+    where s_k counts the k-subsets of poses that separate the object from
+    every other object (each other object differs from it at one pose or more
+    of the subset). Subsets are enumerated as bit masks, vectorised over
+    subsets: O(2^n * n_objects^2) bit operations.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        The object descriptions; at most 20 poses.
+
+    Returns
+    -------
+    ndarray of shape (n_objects, n_poses + 1)
+        ``P[i, k]`` is the probability that object ``i`` takes exactly ``k``
+        grasps. An object whose description equals another's takes ``n_poses``.
+
+    Raises
+    ------
+    ValueError
+        If the table has more than 20 poses.
+    """
+    codes = _checked_codes_for_random(labels)
+    n_poses = codes.shape[1]
+    totals = np.array([comb(n_poses, k) for k in range(n_poses + 1)], dtype=float)
+    survival = 1.0 - _separating_counts(codes) / totals  # P(T > k)
+    survival[:, n_poses] = 0.0
+    pmf = np.empty_like(survival)
+    pmf[:, 0] = 1.0 - survival[:, 0]
+    pmf[:, 1:] = survival[:, :-1] - survival[:, 1:]
+    return pmf
+
+
+def expected_random_grasps(labels: npt.ArrayLike, *, as_fraction: bool = False) -> list:
+    """Expected grasps of the random baseline (Algorithm 2) per object, exactly.
+
+    E[T] = sum_{k=0}^{n-1} P(T > k) = sum_{k=0}^{n-1} (1 - s_k / C(n, k)), with
+    s_k as in :func:`random_grasps_distribution`, summed in rational
+    arithmetic.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        The object descriptions; at most 20 poses.
+    as_fraction : bool, default=False
+        Return :class:`fractions.Fraction` values instead of floats.
+
+    Returns
+    -------
+    list of float or Fraction, length n_objects
+        E[T] for each object; n_poses for an object whose description equals
+        another's (the baseline grasps every pose and reports Null).
+
+    Raises
+    ------
+    ValueError
+        If the table has more than 20 poses.
+
+    Examples
+    --------
+    Three objects, each pair told apart at one pose only:
+
+    >>> expected_random_grasps([[0, 0], [0, 1], [1, 0]], as_fraction=True)
+    [Fraction(2, 1), Fraction(3, 2), Fraction(3, 2)]
+    """
+    codes = _checked_codes_for_random(labels)
+    n_poses = codes.shape[1]
+    totals = [comb(n_poses, k) for k in range(n_poses + 1)]
+    counts = _separating_counts(codes)
+    out: list = []
+    for row in counts.tolist():
+        value = sum(
+            (Fraction(totals[k] - row[k], totals[k]) for k in range(n_poses)), start=Fraction(0)
+        )
+        out.append(value if as_fraction else float(value))
+    return out
+
+
+@dataclass(frozen=True)
+class OptimalPolicy:
+    """The minimum-average-grasps adaptive policy of a label table.
+
+    Attributes
+    ----------
+    total_grasps : int
+        Sum over objects of the grasps the policy needs (exact).
+    grasps : ndarray of shape (n_objects,)
+        Grasps the policy needs for each object.
+    first_pose : int or None
+        The pose it grasps first (``None`` if one object or none separable).
+    tree : dict
+        Maps each reachable candidate set (a bit mask over object rows, as int)
+        to the pose grasped there.
+    unresolved : tuple of int
+        Rows that no sequence of poses separates from another row.
+    """
+
+    total_grasps: int
+    grasps: np.ndarray
+    first_pose: int | None
+    tree: dict[int, int] = field(repr=False)
+    unresolved: tuple[int, ...]
+
+    @property
+    def mean_grasps(self) -> float:
+        """Average grasps over the objects: the lowest any adaptive policy can reach."""
+        return self.total_grasps / len(self.grasps)
+
+    def next_pose(self, candidates: npt.ArrayLike) -> int | None:
+        """The pose the policy grasps given a boolean candidate mask (``None`` to stop)."""
+        mask = np.asarray(candidates, dtype=bool)
+        key = int(sum(1 << int(i) for i in np.flatnonzero(mask)))
+        return self.tree.get(key)
+
+
+def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
+    """Find the adaptive policy with the least average number of grasps.
+
+    Dynamic programming over candidate sets with memoisation. For a set S of
+    candidates, the cost is the total number of grasps summed over its
+    objects:
+
+        cost(S) = 0                                       if |S| <= 1,
+        cost(S) = |S| + min_p sum_{c} cost(S_{p,c})       otherwise,
+
+    where S_{p,c} are the candidates of S with cluster c at pose p and the
+    minimum runs over poses that split S. Poses already grasped never split
+    the set again, so the set alone is the state. Ties between poses go to the
+    lowest pose index (the average is the same; the per-object split may not
+    be). Costs are integers, so the minimum is exact. A set that no pose splits
+    (objects with equal descriptions) costs nothing more and is reported in
+    ``unresolved``.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        The object descriptions.
+
+    Returns
+    -------
+    OptimalPolicy
+    """
+    codes, _ = encode_labels(labels)
+    n_objects, n_poses = codes.shape
+    pose_classes: list[list[int]] = []
+    for pose in range(n_poses):
+        classes: dict[int, int] = {}
+        for obj, code in enumerate(codes[:, pose].tolist()):
+            classes[code] = classes.get(code, 0) | (1 << obj)
+        pose_classes.append(list(classes.values()))
+
+    memo: dict[int, int] = {}
+    tree: dict[int, int] = {}
+
+    def cost(state: int) -> int:
+        if state & (state - 1) == 0:  # zero or one candidate
+            return 0
+        if state in memo:
+            return memo[state]
+        best, best_pose = None, None
+        size = state.bit_count()
+        for pose, classes in enumerate(pose_classes):
+            parts = [state & m for m in classes if state & m]
+            if len(parts) < 2:
+                continue
+            total = size + sum(cost(part) for part in parts)
+            if best is None or total < best:
+                best, best_pose = total, pose
+        if best is None:
+            memo[state] = 0
+            return 0
+        memo[state] = best
+        tree[state] = best_pose  # type: ignore[assignment]
+        return best
+
+    full = (1 << n_objects) - 1
+    total = cost(full)
+    grasps = np.zeros(n_objects, dtype=np.int64)
+    unresolved: list[int] = []
+    stack = [(full, 0)]
+    while stack:
+        state, depth = stack.pop()
+        if state & (state - 1) == 0 or state not in tree:
+            rows = [i for i in range(n_objects) if state >> i & 1]
+            grasps[rows] = depth
+            if len(rows) > 1:
+                unresolved.extend(rows)
+            continue
+        pose = tree[state]
+        stack.extend((state & m, depth + 1) for m in pose_classes[pose] if state & m)
+    return OptimalPolicy(
+        total_grasps=total,
+        grasps=grasps,
+        first_pose=tree.get(full),
+        tree=tree,
+        unresolved=tuple(sorted(unresolved)),
+    )

@@ -1,0 +1,138 @@
+"""Atomic, deterministic writing of the numbers and figures the reports cite.
+
+Each writer renders the whole file in memory (or to a temporary file in the
+target folder) and moves it into place with :func:`os.replace`, so a reader
+never sees a half-written file and an interrupted run leaves the old file.
+Floats are written with a fixed format, so the same numbers give the same
+bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+__all__ = ["FLOAT_FORMAT", "save_figure", "write_csv", "write_json", "write_text"]
+
+#: Format of floats in result CSVs: 12 significant digits, stable across runs.
+FLOAT_FORMAT = "%.12g"
+
+
+def write_text(text: str, path: str | Path) -> Path:
+    """Write ``text`` to ``path`` atomically (parent folders are created).
+
+    Parameters
+    ----------
+    text : str
+        The file's whole content.
+    path : str or Path
+        Destination.
+
+    Returns
+    -------
+    Path
+        The destination.
+    """
+    dest = Path(path)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", dir=dest.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
+            handle.write(text)
+        Path(tmp).replace(dest)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return dest
+
+
+def write_csv(frame: pd.DataFrame, path: str | Path, *, index: bool = False) -> Path:
+    """Write a table as CSV atomically, with :data:`FLOAT_FORMAT` floats.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The table.
+    path : str or Path
+        Destination.
+    index : bool, default=False
+        Whether to write the index as the first column.
+
+    Returns
+    -------
+    Path
+        The destination.
+    """
+    return write_text(frame.to_csv(index=index, float_format=FLOAT_FORMAT, lineterminator="\n"), path)
+
+
+def _round_floats(value: Any) -> Any:
+    if isinstance(value, float):
+        return float(FLOAT_FORMAT % value)
+    if isinstance(value, dict):
+        return {str(k): _round_floats(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_round_floats(v) for v in value]
+    if hasattr(value, "item"):  # numpy scalar
+        return _round_floats(value.item())
+    return value
+
+
+def write_json(data: dict[str, Any], path: str | Path) -> Path:
+    """Write a mapping as indented, key-sorted JSON atomically.
+
+    Floats are rounded to 12 significant digits; numpy scalars become Python
+    numbers.
+
+    Parameters
+    ----------
+    data : dict
+        JSON-serialisable mapping (numpy scalars allowed).
+    path : str or Path
+        Destination.
+
+    Returns
+    -------
+    Path
+        The destination.
+    """
+    text = json.dumps(_round_floats(data), indent=2, sort_keys=True) + "\n"
+    return write_text(text, path)
+
+
+def save_figure(fig: Any, path: str | Path, *, dpi: int = 150) -> Path:
+    """Save a matplotlib figure atomically, without timestamps in its metadata.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or Path
+        Destination; the format follows the suffix (``.png``, ``.pdf``, ``.svg``).
+    dpi : int, default=150
+        Resolution of raster formats.
+
+    Returns
+    -------
+    Path
+        The destination.
+    """
+    dest = Path(path)
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{dest.stem}.", suffix=dest.suffix, dir=dest.parent)
+    os.close(fd)
+    metadata: dict[str, Any] = {"Software": None} if dest.suffix == ".png" else {}
+    if dest.suffix == ".pdf":
+        metadata = {"CreationDate": None, "Producer": None}
+    try:
+        fig.savefig(tmp, dpi=dpi, bbox_inches="tight", metadata=metadata)
+        Path(tmp).replace(dest)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return dest

@@ -1,0 +1,55 @@
+"""nox sessions: ``reproduce`` rebuilds every result and report; ``tests`` runs the tests.
+
+    python3 -m pip install "nox[uv]"
+    nox -s reproduce      # notebooks -> reports/results, reports/figures, reports/*.pdf
+    nox -s tests          # unit, property and notebook tests
+    nox -s lint           # ruff and sp-repo-review
+    nox -s benchmark      # speed comparisons, printed side by side
+"""
+
+from __future__ import annotations
+
+import nox
+
+nox.needs_version = ">=2025.2.9"
+nox.options.default_venv_backend = "uv|virtualenv"
+nox.options.sessions = ["tests"]
+
+PYPROJECT = nox.project.load_toml("pyproject.toml")
+
+
+def _install(session: nox.Session, *groups: str) -> None:
+    session.install("-e", ".")
+    for group in groups:
+        session.install(*nox.project.dependency_groups(PYPROJECT, group))
+
+
+@nox.session
+def reproduce(session: nox.Session) -> None:
+    """Run every notebook through papermill, write results and figures, build the PDFs."""
+    _install(session, "notebooks", "report")
+    session.run("python", "-m", "hapnb.pipeline", *session.posargs)
+
+
+@nox.session
+def tests(session: nox.Session) -> None:
+    """Unit and property tests, a papermill smoke run of every notebook, and nbval-lax."""
+    _install(session, "test")
+    args = session.posargs or ["tests", "--nbval-lax", "notebooks"]
+    session.run("pytest", *args)
+
+
+@nox.session(default=False)
+def lint(session: nox.Session) -> None:
+    """ruff, and the Scientific Python repo-review checks."""
+    session.install(*nox.project.dependency_groups(PYPROJECT, "lint"))
+    session.run("ruff", "check", ".")
+    session.run("ruff", "format", "--check", ".")
+    session.run("repo-review", ".")
+
+
+@nox.session(default=False)
+def benchmark(session: nox.Session) -> None:
+    """Speed benchmarks, each reporting ratios measured side by side in one run."""
+    _install(session)
+    session.run("python", "benchmarks/bench_information_gain.py", *session.posargs)

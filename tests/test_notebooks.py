@@ -1,0 +1,48 @@
+"""Smoke runs: every notebook executes through papermill with small parameters."""
+
+from __future__ import annotations
+
+import json
+
+import pandas as pd
+import pytest
+
+from hapnb.pipeline import NOTEBOOKS, run_notebooks
+
+pytestmark = pytest.mark.notebook
+
+
+@pytest.fixture(scope="module")
+def smoke_run(paths, tmp_path_factory):
+    out = tmp_path_factory.mktemp("smoke")
+    run_notebooks(paths, output_dir=out / "executed", results_dir=out / "results",
+                  figures_dir=out / "figures", smoke=True, progress=False)
+    return out
+
+
+def test_every_notebook_ran(smoke_run):
+    assert sorted(p.name for p in (smoke_run / "executed").iterdir()) == sorted(
+        n.name for n in NOTEBOOKS
+    )
+
+
+def test_table2_results_file(smoke_run, printed_table2):
+    table = pd.read_csv(smoke_run / "results" / "table2_ig_first_iteration.csv", index_col="row",
+                        dtype={"row": str})
+    assert table.shape == (25, 16)
+    assert list(table.index[-2:]) == ["AIG", "MIG"]
+    pd.testing.assert_frame_equal(table.round(2), printed_table2, check_names=False)
+
+
+def test_figure6_results_file(smoke_run):
+    table = pd.read_csv(smoke_run / "results" / "figure6_grasps.csv")
+    assert len(table) == 23
+    assert {"ig_grasps", "baseline_mean", "baseline_exact", "optimal_grasps"} <= set(table.columns)
+    assert (table["optimal_grasps"].sum()) <= table["ig_grasps"].sum()
+    summary = json.loads((smoke_run / "results" / "figure6_summary.json").read_text())
+    assert summary["n_trials"] == 2
+
+
+def test_figures_written(smoke_run):
+    names = {p.name for p in (smoke_run / "figures").iterdir()}
+    assert {"table1_labels.png", "table2_ig.png", "figure6_grasps.png"} <= names
