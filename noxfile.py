@@ -1,10 +1,14 @@
+#!/usr/bin/env -S uv run --script
+# /// script
+# dependencies = ["nox[uv]"]
+# ///
 """nox sessions: ``reproduce`` rebuilds every result and report; ``tests`` runs the tests.
 
-    python3 -m pip install "nox[uv]"
-    nox -s reproduce      # notebooks -> reports/results, reports/figures, reports/*.pdf
-    nox -s tests          # unit, property and notebook tests
-    nox -s lint           # ruff and sp-repo-review
-    nox -s benchmark      # speed comparisons, printed side by side
+python3 -m pip install "nox[uv]"
+nox -s reproduce      # notebooks -> reports/results, reports/figures, reports/*.pdf
+nox -s tests          # unit, property and notebook tests
+nox -s lint           # ruff and sp-repo-review
+nox -s benchmark      # speed comparisons, printed side by side
 """
 
 from __future__ import annotations
@@ -13,7 +17,6 @@ import nox
 
 nox.needs_version = ">=2025.2.9"
 nox.options.default_venv_backend = "uv|virtualenv"
-nox.options.sessions = ["tests"]
 
 PYPROJECT = nox.project.load_toml("pyproject.toml")
 
@@ -53,3 +56,7 @@ def benchmark(session: nox.Session) -> None:
     """Speed benchmarks, each reporting ratios measured side by side in one run."""
     _install(session)
     session.run("python", "benchmarks/bench_information_gain.py", *session.posargs)
+
+
+if __name__ == "__main__":
+    nox.main()

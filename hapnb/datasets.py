@@ -85,12 +85,10 @@ def label_table_from_long(
         raise ValueError(
             f"object {row[object_col]} has more than one cluster at pose {row[pose_col]}"
         )
-    table = (
-        long.assign(**{cluster_col: clusters.astype(np.int64)})
-        .pivot(index=object_col, columns=pose_col, values=cluster_col)
-        .sort_index()
-        .sort_index(axis=1)
-    )
+    # pivot, not pivot_table: duplicates were refused above, none may be aggregated.
+    typed = long.assign(**{cluster_col: clusters.astype(np.int64)})
+    table = typed.pivot(index=object_col, columns=pose_col, values=cluster_col)  # noqa: PD010
+    table = table.sort_index().sort_index(axis=1)
     if table.isna().any().any():
         obj, pose = next(
             (o, p) for o in table.index for p in table.columns if pd.isna(table.loc[o, p])

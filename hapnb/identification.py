@@ -139,7 +139,9 @@ def exact_measure(labels: npt.ArrayLike) -> Measure:
 def _check_labels(labels: npt.ArrayLike) -> np.ndarray:
     table = np.asarray(labels)
     if table.ndim != 2 or table.size == 0:
-        raise ValueError(f"labels must be a non-empty 2-D (objects x poses) table; got shape {table.shape}")
+        raise ValueError(
+            f"labels must be a non-empty 2-D (objects x poses) table; got shape {table.shape}"
+        )
     return table
 
 
@@ -309,10 +311,22 @@ def efficiency_evaluation(
                 run = identify(table, obj, measure, policy, rng)
                 grasps += run.grasps
                 if run.outcome == "correct":
-                    rows.append({"object": names[obj], "trial": trial, "grasps": float(grasps),
-                                 "attempts": attempt})
+                    rows.append(
+                        {
+                            "object": names[obj],
+                            "trial": trial,
+                            "grasps": float(grasps),
+                            "attempts": attempt,
+                        }
+                    )
                     break
             else:
-                rows.append({"object": names[obj], "trial": trial, "grasps": math.nan,
-                             "attempts": max_attempts})
+                rows.append(
+                    {
+                        "object": names[obj],
+                        "trial": trial,
+                        "grasps": math.nan,
+                        "attempts": max_attempts,
+                    }
+                )
     return pd.DataFrame(rows)

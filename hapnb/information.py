@@ -136,9 +136,7 @@ def _candidate_codes(
     idx = np.asarray(candidates)
     if idx.dtype == bool:
         if idx.shape != (codes.shape[0],):
-            raise ValueError(
-                f"candidate mask has shape {idx.shape}; expected ({codes.shape[0]},)"
-            )
+            raise ValueError(f"candidate mask has shape {idx.shape}; expected ({codes.shape[0]},)")
         idx = np.flatnonzero(idx)
     elif idx.size and (idx.min() < 0 or idx.max() >= codes.shape[0]):
         raise ValueError(
@@ -150,9 +148,7 @@ def _candidate_codes(
     return codes[idx], n_codes
 
 
-def information_gain(
-    labels: npt.ArrayLike, candidates: npt.ArrayLike | None = None
-) -> np.ndarray:
+def information_gain(labels: npt.ArrayLike, candidates: npt.ArrayLike | None = None) -> np.ndarray:
     """Information gain G(o_i, p_j) of eq. 11 for every candidate and pose.
 
     Parameters

@@ -38,8 +38,7 @@ def find_project_root(start: str | Path | None = None) -> Path:
         if (folder / _MARKER).is_file() and (folder / "pyproject.toml").is_file():
             return folder
     raise FileNotFoundError(
-        f"no hapnb project root (a folder with pyproject.toml and {_MARKER}) "
-        f"at or above {here}"
+        f"no hapnb project root (a folder with pyproject.toml and {_MARKER}) at or above {here}"
     )
 
 

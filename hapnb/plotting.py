@@ -61,8 +61,15 @@ def plot_label_heatmap(
     text_colours = _cell_text_colours(rgba)
     for i in range(n_obj):
         for j in range(n_pose):
-            ax.text(j, i, str(values[i, j]), ha="center", va="center", fontsize=7,
-                    color=text_colours[i, j])
+            ax.text(
+                j,
+                i,
+                str(values[i, j]),
+                ha="center",
+                va="center",
+                fontsize=7,
+                color=text_colours[i, j],
+            )
     ax.set_xticks(range(n_pose), [str(c) for c in labels.columns])
     ax.set_yticks(range(n_obj), [str(r) for r in labels.index])
     ax.set_xlabel("pose")
@@ -103,8 +110,15 @@ def plot_gain_heatmap(
     colours = _cell_text_colours(rgba)
     for i in range(n_row):
         for j in range(n_col):
-            ax.text(j, i, f"{values[i, j]:.{decimals}f}", ha="center", va="center",
-                    fontsize=6.5, color=colours[i, j])
+            ax.text(
+                j,
+                i,
+                f"{values[i, j]:.{decimals}f}",
+                ha="center",
+                va="center",
+                fontsize=6.5,
+                color=colours[i, j],
+            )
     ax.set_xticks(range(n_col), [str(c).removeprefix("pose_") for c in gain.columns])
     ax.set_yticks(range(n_row), [str(r) for r in gain.index])
     ax.set_xlabel("pose")
@@ -157,12 +171,28 @@ def plot_grasps_per_object(
         offset = (k - (len(bars) - 1) / 2) * width
         err = grasps[spread[column]] if column in spread else None
         mean = grasps[column].mean()
-        ax.bar(x + offset, grasps[column], width, yerr=err, capsize=2, color=colours[k],
-               label=f"{label} (mean {mean:.2f})", error_kw={"elinewidth": 0.8})
+        ax.bar(
+            x + offset,
+            grasps[column],
+            width,
+            yerr=err,
+            capsize=2,
+            color=colours[k],
+            label=f"{label} (mean {mean:.2f})",
+            error_kw={"elinewidth": 0.8},
+        )
     for k, (column, label) in enumerate(markers):
         mean = grasps[column].mean()
-        ax.plot(x, grasps[column], ls="none", marker="_D"[k % 2], ms=7, mew=1.6,
-                color=colours[len(bars) + k], label=f"{label} (mean {mean:.2f})")
+        ax.plot(
+            x,
+            grasps[column],
+            ls="none",
+            marker="_D"[k % 2],
+            ms=7,
+            mew=1.6,
+            color=colours[len(bars) + k],
+            label=f"{label} (mean {mean:.2f})",
+        )
     if limit is not None:
         ax.axhline(limit[1], color="black", ls="--", lw=1, label=f"{limit[0]} ({limit[1]:.2f})")
     ax.set_xticks(x, [str(o) for o in grasps["object"]])

@@ -68,7 +68,9 @@ def write_csv(frame: pd.DataFrame, path: str | Path, *, index: bool = False) -> 
     Path
         The destination.
     """
-    return write_text(frame.to_csv(index=index, float_format=FLOAT_FORMAT, lineterminator="\n"), path)
+    return write_text(
+        frame.to_csv(index=index, float_format=FLOAT_FORMAT, lineterminator="\n"), path
+    )
 
 
 def _round_floats(value: Any) -> Any:

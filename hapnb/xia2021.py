@@ -26,8 +26,8 @@ from .references import expected_random_grasps, optimal_policy, random_grasps_di
 __all__ = [
     "PAPER_FIGURE6_MEANS",
     "compare_with_printed",
-    "figure6_table",
     "figure6_summary",
+    "figure6_table",
     "first_pose_choice",
     "ig_sequences",
     "table1_summary",
@@ -135,7 +135,9 @@ def compare_with_printed(
         value lies nearest to a rounding boundary, i.e. the cell most likely
         to flip under a different rounding rule).
     """
-    if list(computed.index) != list(printed.index) or list(computed.columns) != list(printed.columns):
+    if list(computed.index) != list(printed.index) or list(computed.columns) != list(
+        printed.columns
+    ):
         raise ValueError("computed and printed tables must have the same rows and columns")
     exact = computed.to_numpy(dtype=float)
     shown = printed.to_numpy(dtype=float)
@@ -150,13 +152,19 @@ def compare_with_printed(
         "cells": int(match.size),
         "matching": int(match.sum()),
         "mismatches": [
-            {"row": computed.index[r], "column": computed.columns[c],
-             "computed": float(exact[r, c]), "printed": float(shown[r, c])}
+            {
+                "row": computed.index[r],
+                "column": computed.columns[c],
+                "computed": float(exact[r, c]),
+                "printed": float(shown[r, c]),
+            }
             for r, c in bad
         ],
         "closest_to_rounding_boundary": {
-            "row": computed.index[i], "column": computed.columns[j],
-            "value": float(exact[i, j]), "distance": float(distance[i, j]),
+            "row": computed.index[i],
+            "column": computed.columns[j],
+            "value": float(exact[i, j]),
+            "distance": float(distance[i, j]),
         },
     }
 
@@ -176,9 +184,14 @@ def ig_sequences(labels: pd.DataFrame) -> pd.DataFrame:
     rows = []
     for i, name in enumerate(labels.index):
         run = identify(values, i, measure, ig_policy, rng)
-        rows.append({"object": name, "grasps": run.grasps,
-                     "poses": "-".join(str(labels.columns[p]) for p in run.poses),
-                     "outcome": run.outcome})
+        rows.append(
+            {
+                "object": name,
+                "grasps": run.grasps,
+                "poses": "-".join(str(labels.columns[p]) for p in run.poses),
+                "outcome": run.outcome,
+            }
+        )
     return pd.DataFrame(rows)
 
 

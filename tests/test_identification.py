@@ -25,10 +25,14 @@ def test_ig_identifies_every_published_object(table1):
 def test_ig_sequences_are_deterministic(table1):
     labels = table1.to_numpy()
     measure = exact_measure(labels)
-    first = [identify(labels, i, measure, ig_policy, np.random.default_rng(1)).poses
-             for i in range(len(labels))]
-    second = [identify(labels, i, measure, ig_policy, np.random.default_rng(99)).poses
-              for i in range(len(labels))]
+    first = [
+        identify(labels, i, measure, ig_policy, np.random.default_rng(1)).poses
+        for i in range(len(labels))
+    ]
+    second = [
+        identify(labels, i, measure, ig_policy, np.random.default_rng(99)).poses
+        for i in range(len(labels))
+    ]
     assert first == second
 
 
@@ -43,10 +47,14 @@ def test_ig_sequence_of_object_18_by_hand(table1):
 def test_random_policy_never_repeats_and_is_seeded(table1):
     labels = table1.to_numpy()
     measure = exact_measure(labels)
-    a = [identify(labels, 17, measure, random_policy, np.random.default_rng(5)).poses
-         for _ in range(3)]
-    b = [identify(labels, 17, measure, random_policy, np.random.default_rng(5)).poses
-         for _ in range(3)]
+    a = [
+        identify(labels, 17, measure, random_policy, np.random.default_rng(5)).poses
+        for _ in range(3)
+    ]
+    b = [
+        identify(labels, 17, measure, random_policy, np.random.default_rng(5)).poses
+        for _ in range(3)
+    ]
     assert a == b
     for poses in a:
         assert len(set(poses)) == len(poses)
@@ -100,8 +108,9 @@ def test_efficiency_counts_failed_attempts():
         calls["n"] += 1
         return 9 if calls["n"] == 1 else int(labels[obj, pose])
 
-    eff = efficiency_evaluation(labels, fails_first_grasp, ig_policy, 1, np.random.default_rng(0),
-                                objects=[2])
+    eff = efficiency_evaluation(
+        labels, fails_first_grasp, ig_policy, 1, np.random.default_rng(0), objects=[2]
+    )
     # Attempt 1: one grasp, unidentified. Attempt 2: object 2 needs one grasp at pose 0.
     assert eff.iloc[0]["attempts"] == 2
     assert eff.iloc[0]["grasps"] == 2
@@ -109,8 +118,9 @@ def test_efficiency_counts_failed_attempts():
 
 def test_efficiency_gives_up_on_duplicates():
     labels = np.array([[0, 1], [0, 1]])
-    eff = efficiency_evaluation(labels, exact_measure(labels), ig_policy, 1,
-                                np.random.default_rng(0), max_attempts=3)
+    eff = efficiency_evaluation(
+        labels, exact_measure(labels), ig_policy, 1, np.random.default_rng(0), max_attempts=3
+    )
     assert eff["grasps"].isna().all()
 
 
@@ -121,5 +131,6 @@ def test_bad_arguments_are_named():
     with pytest.raises(ValueError, match="n_trials"):
         accuracy_evaluation(labels, exact_measure(labels), ig_policy, 0, np.random.default_rng(0))
     with pytest.raises(ValueError, match="object row index 7"):
-        efficiency_evaluation(labels, exact_measure(labels), ig_policy, 1,
-                              np.random.default_rng(0), objects=[7])
+        efficiency_evaluation(
+            labels, exact_measure(labels), ig_policy, 1, np.random.default_rng(0), objects=[7]
+        )

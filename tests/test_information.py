@@ -89,9 +89,7 @@ def test_uninformative_poses_give_none():
 def test_candidates_subset_equals_submatrix(table1):
     labels = table1.to_numpy()
     rows = [17, 19, 20, 21, 22]
-    np.testing.assert_array_equal(
-        information_gain(labels, rows), information_gain(labels[rows])
-    )
+    np.testing.assert_array_equal(information_gain(labels, rows), information_gain(labels[rows]))
     mask = np.zeros(len(labels), dtype=bool)
     mask[rows] = True
     np.testing.assert_array_equal(information_gain(labels, mask), information_gain(labels[rows]))

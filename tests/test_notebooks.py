@@ -15,8 +15,14 @@ pytestmark = pytest.mark.notebook
 @pytest.fixture(scope="module")
 def smoke_run(paths, tmp_path_factory):
     out = tmp_path_factory.mktemp("smoke")
-    run_notebooks(paths, output_dir=out / "executed", results_dir=out / "results",
-                  figures_dir=out / "figures", smoke=True, progress=False)
+    run_notebooks(
+        paths,
+        output_dir=out / "executed",
+        results_dir=out / "results",
+        figures_dir=out / "figures",
+        smoke=True,
+        progress=False,
+    )
     return out
 
 
@@ -27,8 +33,9 @@ def test_every_notebook_ran(smoke_run):
 
 
 def test_table2_results_file(smoke_run, printed_table2):
-    table = pd.read_csv(smoke_run / "results" / "table2_ig_first_iteration.csv", index_col="row",
-                        dtype={"row": str})
+    table = pd.read_csv(
+        smoke_run / "results" / "table2_ig_first_iteration.csv", index_col="row", dtype={"row": str}
+    )
     assert table.shape == (25, 16)
     assert list(table.index[-2:]) == ["AIG", "MIG"]
     pd.testing.assert_frame_equal(table.round(2), printed_table2, check_names=False)
@@ -46,3 +53,18 @@ def test_figure6_results_file(smoke_run):
 def test_figures_written(smoke_run):
     names = {p.name for p in (smoke_run / "figures").iterdir()}
     assert {"table1_labels.png", "table2_ig.png", "figure6_grasps.png"} <= names
+
+
+def test_second_run_gives_byte_identical_results(paths, smoke_run, tmp_path):
+    again = tmp_path / "again"
+    run_notebooks(
+        paths,
+        output_dir=again / "executed",
+        results_dir=again / "results",
+        figures_dir=again / "figures",
+        smoke=True,
+        progress=False,
+        only=["03-figure6-grasps.ipynb", "02-table2-information-gain.ipynb"],
+    )
+    for path in (again / "results").iterdir():
+        assert path.read_bytes() == (smoke_run / "results" / path.name).read_bytes(), path.name

@@ -23,7 +23,9 @@ def test_expected_random_by_hand():
     # pose drawn is the one that singles them out (probability 1/2), else two.
     labels = [[0, 0], [0, 1], [1, 0]]
     assert expected_random_grasps(labels, as_fraction=True) == [
-        Fraction(2), Fraction(3, 2), Fraction(3, 2)
+        Fraction(2),
+        Fraction(3, 2),
+        Fraction(3, 2),
     ]
     pmf = random_grasps_distribution(labels)
     np.testing.assert_allclose(pmf, [[0, 0, 1], [0, 0.5, 0.5], [0, 0.5, 0.5]])
@@ -53,8 +55,9 @@ def test_random_distribution_is_a_distribution(table1):
     pmf = random_grasps_distribution(table1.to_numpy())
     assert np.all(pmf >= -1e-15)
     np.testing.assert_allclose(pmf.sum(axis=1), 1.0)
-    np.testing.assert_allclose((pmf * np.arange(17)).sum(axis=1),
-                               expected_random_grasps(table1.to_numpy()))
+    np.testing.assert_allclose(
+        (pmf * np.arange(17)).sum(axis=1), expected_random_grasps(table1.to_numpy())
+    )
 
 
 def test_too_many_poses_is_refused():
@@ -77,13 +80,15 @@ def test_optimal_beats_greedy_where_greedy_is_myopic():
     # The exhaustive search must be no worse than the greedy IG policy. Hand count:
     # pose 0 splits {0,1,2} | {3,4,5}; in each half poses 1 and 2 single out one
     # object and leave a pair, so the best is 6 + 3 + 2 + 3 + 2 = 16 grasps.
-    labels = np.array([[0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0],
-                       [1, 0, 0, 1], [1, 1, 0, 1], [1, 0, 1, 1]])
+    labels = np.array(
+        [[0, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [1, 0, 0, 1], [1, 1, 0, 1], [1, 0, 1, 1]]
+    )
     policy = optimal_policy(labels)
     assert policy.total_grasps == 16
     measure = exact_measure(labels)
-    ig_total = sum(identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps
-                   for i in range(6))
+    ig_total = sum(
+        identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps for i in range(6)
+    )
     assert policy.total_grasps <= ig_total
 
 
@@ -100,8 +105,9 @@ def _brute_force_total(labels, state, used):
             groups.setdefault(labels[obj, pose], []).append(obj)
         if len(groups) == 1:
             continue
-        total = len(state) + sum(_brute_force_total(labels, g, used | {pose})
-                                 for g in groups.values())
+        total = len(state) + sum(
+            _brute_force_total(labels, g, used | {pose}) for g in groups.values()
+        )
         best = total if best is None else min(best, total)
     return 0 if best is None else best
 
@@ -113,8 +119,10 @@ def test_optimal_equals_brute_force_and_bounds_other_policies(labels):
     assert policy.total_grasps == _brute_force_total(labels, list(range(len(labels))), frozenset())
     assert policy.grasps.sum() == policy.total_grasps
     measure = exact_measure(labels)
-    ig_grasps = [identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps
-                 for i in range(len(labels))]
+    ig_grasps = [
+        identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps
+        for i in range(len(labels))
+    ]
     if policy.unresolved:
         return  # duplicates: every policy reports Null for them; the bounds below need none
     assert policy.total_grasps <= sum(ig_grasps)
@@ -125,8 +133,10 @@ def test_optimal_on_table1_is_not_above_ig(table1):
     labels = table1.to_numpy()
     policy = optimal_policy(labels)
     measure = exact_measure(labels)
-    ig_total = sum(identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps
-                   for i in range(len(labels)))
+    ig_total = sum(
+        identify(labels, i, measure, ig_policy, np.random.default_rng(0)).grasps
+        for i in range(len(labels))
+    )
     assert policy.total_grasps <= ig_total
     assert policy.unresolved == ()
     # Following the stored tree identifies every object with its recorded grasps.
