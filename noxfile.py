@@ -56,6 +56,7 @@ def benchmark(session: nox.Session) -> None:
     """Speed benchmarks, each reporting ratios measured side by side in one run."""
     _install(session)
     session.run("python", "benchmarks/bench_information_gain.py", *session.posargs)
+    session.run("python", "benchmarks/bench_simulator.py")
 
 
 if __name__ == "__main__":

@@ -45,10 +45,11 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
     NotebookRun("01-table1-dataset.ipynb"),
     NotebookRun("02-table2-information-gain.ipynb"),
     NotebookRun("03-figure6-grasps.ipynb", {"n_trials": 10, "seed": 2021}, {"n_trials": 2}),
+    NotebookRun("04-simulator.ipynb", {"repeats": 10}, {"repeats": 2}),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.
-REPORTS: tuple[str, ...] = ("xia2021.typ",)
+REPORTS: tuple[str, ...] = ("xia2021.typ", "beams.typ")
 
 
 def run_notebooks(

@@ -108,6 +108,23 @@ The difference points to a baseline that differs from Algorithm 2 as published, 
   ..seqs.map(r => (r.object, r.grasps, r.poses, r.outcome)).flatten(),
 )
 
+= The simulator behind the raw-data experiments <simulator>
+
+The paper's raw sensor readings are not public. The experiments that need them (building the
+dataset from readings, the ±20° scenario) take them from `hapnb.sim`, a planar grasp simulator:
+each object is a stack of cross-sections (one per grasp height, declared in
+`hapnb/sim/catalogues/xia2021_objects.toml` from the paper's section 3.1.1), the ReFlex-like hand closes
+two-link fingers on it until they touch, and each of its 9 pressure sensors per finger reads the
+compression of its skin. *Everything in this section is simulated, not the paper's data.*
+
+#figure(image("figures/sim_objects_gallery.png", width: 100%),
+  caption: [Simulated grasps of some of the 23 objects (top view of the grasp height; sensors coloured by
+  pressure). Simulated data.])
+
+#figure(image("figures/sim_object_readings.png", width: 90%),
+  caption: [Simulated readings of one object at its 16 poses (mean of repeats, each sensor scaled to its
+  range). Simulated data.])
+
 #v(1em)
-#text(size: 8pt, fill: gray)[Built by `nox -s reproduce` (notebooks 01–03 through papermill, then this
-Typst source). Data: the published Table 1 only; no simulated measurements appear in this report.]
+#text(size: 8pt, fill: gray)[Built by `nox -s reproduce` (the notebooks through papermill, then this
+Typst source). Sections 1–3 use the published Table 1 only; section 4 is simulated.]

@@ -52,7 +52,14 @@ def test_figure6_results_file(smoke_run):
 
 def test_figures_written(smoke_run):
     names = {p.name for p in (smoke_run / "figures").iterdir()}
-    assert {"table1_labels.png", "table2_ig.png", "figure6_grasps.png"} <= names
+    assert {
+        "table1_labels.png",
+        "table2_ig.png",
+        "figure6_grasps.png",
+        "sim_objects_gallery.png",
+        "sim_object_readings.png",
+        "sim_beams_gallery.png",
+    } <= names
 
 
 def test_second_run_gives_byte_identical_results(paths, smoke_run, tmp_path):
