@@ -210,7 +210,7 @@ def test_bad_input_is_named(kwargs, message):
 
 
 def test_noise_of_wrong_type_is_named():
-    with pytest.raises(TypeError, match="noise must be a hapnb.sim.Noise; got type"):
+    with pytest.raises(TypeError, match=r"noise must be a hapnb\.sim\.Noise; got type"):
         simulate_grasps("xia2021-objects", "reflex-takktile", noise=Noise)
 
 
