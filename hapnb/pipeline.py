@@ -46,6 +46,12 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
     NotebookRun("02-table2-information-gain.ipynb"),
     NotebookRun("03-figure6-grasps.ipynb", {"n_trials": 10, "seed": 2021}, {"n_trials": 2}),
     NotebookRun("04-simulator.ipynb", {"repeats": 10}, {"repeats": 2}),
+    NotebookRun(
+        "05-scenario2-uncertainty.ipynb",
+        {"repeats": 10, "k_max": 80, "bank_size": 200, "n_trials": 100},
+        {"repeats": 3, "k_max": 30, "bank_size": 8, "n_trials": 3},
+    ),
+    NotebookRun("06-your-own-data.ipynb", {}, {"k_max": 20}),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.
@@ -58,6 +64,7 @@ def run_notebooks(
     output_dir: Path | None = None,
     results_dir: Path | None = None,
     figures_dir: Path | None = None,
+    processed_dir: Path | None = None,
     smoke: bool = False,
     only: Iterable[str] | None = None,
     progress: bool = True,
@@ -68,10 +75,11 @@ def run_notebooks(
     ----------
     paths : ProjectPaths
         The project.
-    output_dir, results_dir, figures_dir : Path, optional
-        Where executed notebooks, results and figures go; the project's
-        ``reports/executed``, ``reports/results`` and ``reports/figures`` by
-        default.
+    output_dir, results_dir, figures_dir, processed_dir : Path, optional
+        Where executed notebooks, results, figures and processed data go; the
+        project's ``reports/executed``, ``reports/results``, ``reports/figures``
+        and ``data/processed`` by default. Each notebook gets those of them it
+        declares in its ``parameters`` cell.
     smoke : bool, default=False
         Use each notebook's small smoke-test parameters.
     only : iterable of str, optional
@@ -94,23 +102,32 @@ def run_notebooks(
     output_dir = output_dir or paths.executed
     results_dir = results_dir or paths.results
     figures_dir = figures_dir or paths.figures
+    processed_dir = processed_dir or paths.processed
     output_dir.mkdir(parents=True, exist_ok=True)
     wanted = None if only is None else set(only)
     executed = []
     for run in NOTEBOOKS:
         if wanted is not None and run.name not in wanted:
             continue
-        parameters = {
+        source = paths.notebooks / run.name
+        declared = pm.inspect_notebook(str(source))
+        common = {
             "project_root": str(paths.root),
             "results_dir": str(results_dir),
             "figures_dir": str(figures_dir),
+            "processed_dir": str(processed_dir),
+        }
+        if "data_path" in declared:  # the template reads what notebook 05 wrote
+            common["data_path"] = str(processed_dir / "xia2021_simulated_grasps.csv")
+        parameters = {
+            **{k: v for k, v in common.items() if k in declared},
             **run.parameters,
             **(run.smoke if smoke else {}),
         }
         target = output_dir / run.name
         print(f"[hapnb] running {run.name} -> {target}", flush=True)
         pm.execute_notebook(
-            str(paths.notebooks / run.name),
+            str(source),
             str(target),
             parameters=parameters,
             cwd=str(paths.notebooks),

@@ -15,7 +15,14 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-__all__ = ["plot_gain_heatmap", "plot_grasps_per_object", "plot_label_heatmap"]
+__all__ = [
+    "plot_accuracy",
+    "plot_gain_heatmap",
+    "plot_grasps_per_object",
+    "plot_grasps_with_uncertainty",
+    "plot_inertia_curve",
+    "plot_label_heatmap",
+]
 
 
 def _add_source(fig: Figure, source: str) -> None:
@@ -202,5 +209,184 @@ def plot_grasps_per_object(
     ax.set_title(title)
     fig.legend(fontsize=8, loc="outside right upper", frameon=False)
     ax.grid(axis="y", alpha=0.3)
+    _add_source(fig, source)
+    return fig
+
+
+def plot_inertia_curve(
+    curve: pd.DataFrame,
+    *,
+    elbow: int | None,
+    chosen: int,
+    paper_k: int | None = None,
+    source: str = "Data: hapnb simulator (not the paper's measurements)",
+) -> Figure:
+    """K-means inertia against K, with the elbow and the K used marked.
+
+    Parameters
+    ----------
+    curve : DataFrame
+        Columns ``k`` and ``inertia``.
+    elbow : int or None
+        K picked by the elbow rule.
+    chosen : int
+        K used (may be larger, e.g. to make descriptions unique).
+    paper_k : int, optional
+        The paper's K, drawn for comparison.
+    source : str
+        Data-source note.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(6.4, 3.8), layout="constrained")
+    ax = fig.add_subplot()
+    ax.plot(curve["k"], curve["inertia"], marker=".", color="0.2", lw=1)
+    if elbow is not None:
+        ax.axvline(elbow, color="tab:blue", ls="--", label=f"elbow K = {elbow}")
+    if chosen != elbow:
+        ax.axvline(
+            chosen,
+            color="tab:orange",
+            ls="-",
+            label=f"K used = {chosen} (smallest K >= elbow with unique descriptions)",
+        )
+    if paper_k is not None:
+        ax.axvline(paper_k, color="tab:green", ls=":", label=f"paper's K = {paper_k}")
+    ax.set_xlabel("number of clusters K")
+    ax.set_ylabel("K-means inertia (normalised units)")
+    ax.set_title("Elbow method on the simulated dataset")
+    ax.legend(fontsize=8, frameon=False)
+    ax.grid(alpha=0.3)
+    _add_source(fig, source)
+    return fig
+
+
+def plot_accuracy(
+    accuracy: pd.DataFrame,
+    *,
+    title: str,
+    source: str = "Data: hapnb simulator (not the paper's measurements)",
+) -> Figure:
+    """Stacked bars of correct / misidentified / unidentified per object, with a CI on correct.
+
+    Parameters
+    ----------
+    accuracy : DataFrame
+        Columns ``object``, ``correct``, ``misidentified``, ``unidentified`` and
+        optionally ``correct_ci_low``/``correct_ci_high``.
+    title, source : str
+        Title and data-source note.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    n = len(accuracy)
+    x = np.arange(n)
+    fig = Figure(figsize=(max(7.0, 0.42 * n + 2), 4.2), layout="constrained")
+    ax = fig.add_subplot()
+    bottom = np.zeros(n)
+    for column, colour in (
+        ("correct", "tab:green"),
+        ("misidentified", "tab:red"),
+        ("unidentified", "0.7"),
+    ):
+        ax.bar(x, accuracy[column] * 100, bottom=bottom, color=colour, label=column, width=0.8)
+        bottom += accuracy[column].to_numpy() * 100
+    if "correct_ci_low" in accuracy:
+        c = accuracy["correct"].to_numpy() * 100
+        err = np.vstack(
+            [c - accuracy["correct_ci_low"] * 100, accuracy["correct_ci_high"] * 100 - c]
+        )
+        err = np.clip(np.nan_to_num(err), 0.0, None)
+        ax.errorbar(
+            x,
+            c,
+            yerr=err,
+            fmt="none",
+            ecolor="black",
+            elinewidth=0.8,
+            capsize=2,
+            label="95% interval of correct",
+        )
+    ax.set_xticks(x, [str(o) for o in accuracy["object"]])
+    ax.set_xlabel("object")
+    ax.set_ylabel("share of trials (%)")
+    ax.set_ylim(0, 100)
+    ax.set_xlim(-0.6, n - 0.4)
+    ax.set_title(title)
+    fig.legend(fontsize=8, loc="outside right upper", frameon=False)
+    _add_source(fig, source)
+    return fig
+
+
+def plot_grasps_with_uncertainty(
+    efficiency: pd.DataFrame,
+    without: pd.DataFrame,
+    *,
+    title: str,
+    source: str = "Data: hapnb simulator (not the paper's measurements)",
+) -> Figure:
+    """Grasps to a correct identification per object, with and without uncertainty.
+
+    Parameters
+    ----------
+    efficiency : DataFrame
+        ``object``, ``mean_grasps``, ``ci_low``, ``ci_high``, ``median_grasps``.
+    without : DataFrame
+        ``object`` and ``grasps``: the same objects without uncertainty.
+    title, source : str
+        Title and data-source note.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    n = len(efficiency)
+    x = np.arange(n)
+    fig = Figure(figsize=(max(7.0, 0.42 * n + 2), 4.2), layout="constrained")
+    ax = fig.add_subplot()
+    merged = efficiency.merge(without, on="object", how="left")
+    ax.bar(
+        x - 0.2,
+        merged["grasps"],
+        0.4,
+        color="tab:blue",
+        label=f"no uncertainty (mean {merged['grasps'].mean():.2f})",
+    )
+    mean = merged["mean_grasps"].to_numpy()
+    err = np.clip(
+        np.nan_to_num(np.vstack([mean - merged["ci_low"], merged["ci_high"] - mean])), 0.0, None
+    )
+    ax.bar(
+        x + 0.2,
+        mean,
+        0.4,
+        yerr=err,
+        capsize=2,
+        color="tab:orange",
+        error_kw={"elinewidth": 0.8},
+        label=f"±20° orientation error, mean (mean {mean.mean():.2f})",
+    )
+    ax.plot(
+        x + 0.2,
+        merged["median_grasps"],
+        ls="none",
+        marker="_",
+        ms=9,
+        mew=1.6,
+        color="black",
+        label="±20°, median",
+    )
+    ax.set_yscale("log")
+    ax.set_xticks(x, [str(o) for o in merged["object"]])
+    ax.set_xlabel("object")
+    ax.set_ylabel("grasps to a correct identification (log scale)")
+    ax.set_xlim(-0.6, n - 0.4)
+    ax.set_title(title)
+    ax.grid(axis="y", alpha=0.3, which="both")
+    fig.legend(fontsize=8, loc="outside right upper", frameon=False)
     _add_source(fig, source)
     return fig

@@ -32,6 +32,11 @@ ID_COLUMNS = ("object", "pose", "trial")
 POSE_COLUMNS = ("height", "angle")
 
 
+def _show(value: object) -> str:
+    """A value as the user wrote it: numpy scalars as plain numbers, strings quoted."""
+    return repr(value.item() if hasattr(value, "item") else value)
+
+
 def sensor_columns_of(frame: pd.DataFrame) -> list[str]:
     """The sensor columns of a grasp table: every column that is not an id or pose column."""
     return [c for c in frame.columns if c not in ID_COLUMNS + POSE_COLUMNS]
@@ -92,26 +97,26 @@ def validate_grasp_frame(
             if len(bad):
                 row = bad.index[0]
                 raise ValueError(
-                    f"sensor column {col!r} is not numeric: value {bad.iloc[0]!r} in row {row} "
-                    f"(object {frame.loc[row, 'object']!r}, pose {frame.loc[row, 'pose']!r})"
+                    f"sensor column {_show(col)} is not numeric: value {bad.iloc[0]!r} in row {row} "
+                    f"(object {_show(frame.loc[row, 'object'])}, pose {_show(frame.loc[row, 'pose'])})"
                 )
         values = pd.to_numeric(frame[col], errors="coerce")
         if values.isna().any():
             row = values.index[values.isna().to_numpy()][0]
             raise ValueError(
-                f"sensor column {col!r} has a missing value in row {row} "
-                f"(object {frame.loc[row, 'object']!r}, pose {frame.loc[row, 'pose']!r})"
+                f"sensor column {_show(col)} has a missing value in row {row} "
+                f"(object {_show(frame.loc[row, 'object'])}, pose {_show(frame.loc[row, 'pose'])})"
             )
         if not np.isfinite(values.to_numpy(dtype=float)).all():
-            raise ValueError(f"sensor column {col!r} has an infinite value")
+            raise ValueError(f"sensor column {_show(col)} has an infinite value")
     for col in ID_COLUMNS:
         if frame[col].isna().any():
             row = frame.index[frame[col].isna().to_numpy()][0]
-            raise ValueError(f"column {col!r} has a missing value in row {row}")
+            raise ValueError(f"column {_show(col)} has a missing value in row {row}")
     if frame.duplicated(list(ID_COLUMNS)).any():
         row = frame.loc[frame.duplicated(list(ID_COLUMNS))].iloc[0]
         raise ValueError(
-            f"object {row['object']!r}, pose {row['pose']!r}, trial {row['trial']!r} "
+            f"object {_show(row['object'])}, pose {_show(row['pose'])}, trial {_show(row['trial'])} "
             "appears more than once"
         )
     if require_full_grid:
@@ -121,7 +126,7 @@ def validate_grasp_frame(
             if poses != all_poses:
                 lacking = sorted(all_poses - poses, key=str)
                 raise ValueError(
-                    f"object {obj!r} was not grasped at every pose: it lacks pose(s) {lacking} "
+                    f"object {_show(obj)} was not grasped at every pose: it lacks pose(s) {lacking} "
                     "that other objects have (poses must be the same for every object)"
                 )
     if require_repeats:
@@ -130,7 +135,7 @@ def validate_grasp_frame(
         if len(single):
             obj, pose = single.index[0]
             raise ValueError(
-                f"object {obj!r} at pose {pose!r} has a single trial; repeats are needed "
+                f"object {_show(obj)} at pose {_show(pose)} has a single trial; repeats are needed "
                 f"({len(single)} (object, pose) pair(s) have only one)"
             )
     return sensors

@@ -11,6 +11,12 @@
 #let t2 = json("results/table2_comparison.json")
 #let f6 = json("results/figure6_summary.json")
 #let seqs = csv("results/ig_sequences.csv", row-type: dictionary)
+#let st1 = json("results/sim_table1_summary.json")
+#let s2 = json("results/scenario2_summary.json")
+#let acc = csv("results/figure7_accuracy.csv", row-type: dictionary)
+#let eff = csv("results/figure8_grasps.csv", row-type: dictionary)
+#let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
+#let ids(xs) = xs.map(str).join(", ")
 #let r2(x) = str(calc.round(x, digits: 2))
 #let r3(x) = str(calc.round(x, digits: 3))
 #let verdict(ok) = if ok { text(fill: rgb("#1a7f37"), weight: "bold")[matches] } else { text(fill: rgb("#b42318"), weight: "bold")[differs] }
@@ -125,6 +131,78 @@ compression of its skin. *Everything in this section is simulated, not the paper
   caption: [Simulated readings of one object at its 16 poses (mean of repeats, each sensor scaled to its
   range). Simulated data.])
 
+= From raw readings: the simulated Table 1 (section 2.1)
+
+The dataset was rebuilt from *simulated* readings: the 23 objects at the 16 exact poses, #st1.repeats
+repeats each (#st1.n_grasps grasps), with the repeat noise of `hapnb.sim.defaults.DATASET_NOISE`
+(3 kPa on the pressures, 0.3° on the encoders, 1° and 0.5 mm of re-placement between repeats; set once,
+with their reasons, and not tuned). Min-max normalisation, K-means with the elbow method and the majority
+cluster of each (object, pose) give the descriptions.
+
+#table(columns: 4, align: (left, right, right, left),
+  [quantity], [paper], [simulated], [],
+  [K chosen by the elbow method], [53], [#st1.elbow_k], verdict(st1.elbow_k == 53),
+  [K used (smallest K ≥ elbow with all descriptions unique)], [53], [#st1.k_used], verdict(st1.k_used == 53),
+  [objects left indistinguishable at the elbow's K], [none], [#if st1.duplicates_at_elbow.len() == 0 [none] else { st1.duplicates_at_elbow.map(g => "{" + ids(g) + "}").join(", ") }], verdict(st1.duplicates_at_elbow.len() == 0),
+  [(object, pose) whose repeats split over clusters], [none (assumed)], [#st1.split_poses of 368 (#pct(st1.split_poses_share))], verdict(st1.split_poses == 0),
+  [agreement with the published partition (adjusted Rand index)], [1], [#str(calc.round(st1.adjusted_rand_index, digits: 3))], [],
+)
+
+*What agrees.* The structure of the published table re-emerges from physics alone: one shared cluster for
+every grasp that closes on air (the paper's cluster 3: short objects at their upper heights), four equal
+poses for round objects at a height, two alternating clusters for 180°-symmetric sections (the spray
+bottle, the Oral-B bottles, the Lego assemblies: 47/48 in the paper), and the Lego variants 19–22 differing
+from 18 at exactly the two poses where their extra part faces the fingers. Objects whose within-object pose
+pattern matches the published one exactly: #ids(st1.same_pose_pattern).
+
+*What does not.* The elbow of the simulated inertia curve lies at K = #st1.elbow_k, far below the paper's 53;
+at that K the pairs #st1.duplicates_at_elbow.map(g => ids(g)).join(" and ") share descriptions (the bump on
+the cap of object 10 and the stiffness difference of 13/14 are finer than the elbow's clusters). The
+paper's premise that all objects are distinguishable is therefore enforced by raising K to #st1.k_used. The
+repeats of #pct(st1.split_poses_share) of the (object, pose) pairs fall into more than one cluster (the worst
+has only #pct(st1.worst_split_majority_share) in its majority cluster), which the paper assumes never
+happens: flat faces pressing on straight links move the contact along the sensors with every degree of
+re-placement. Columns left out as mostly noise (sensors the dataset never presses): #st1.noise_columns.len().
+
+#figure(image("figures/sim_elbow.png", width: 70%), caption: [Elbow method on the simulated dataset. Simulated data.])
+#figure(image("figures/sim_table1.png", width: 85%), caption: [The simulated Table 1 (compare with Figure 1). Simulated data.])
+
+= Scenario 2: ±20° orientation error (section 4.2.2)
+
+Each identification grasp is simulated with a uniform orientation error of up to ±20° plus the dataset's
+noise, classified to its nearest cluster, and Algorithm 1 eliminates candidates as in Scenario 1.
+Accuracy (Algorithm 3) and efficiency (Algorithm 4) use #s2.trials trials per object (the paper: 10),
+drawing from #s2.bank_size pre-simulated noisy grasps per (object, pose).
+
+#figure(image("figures/figure7_accuracy.png", width: 100%), caption: [Figure 7 on simulated data. Simulated data.])
+#figure(image("figures/figure8_grasps.png", width: 100%), caption: [Figure 8 on simulated data (log scale; bars:
+mean with 95% interval; ticks: median). Simulated data.])
+
+#table(columns: 4, align: (left, right, right, left),
+  [quantity], [paper], [simulated], [],
+  [average grasps without uncertainty], [#s2.paper_mean_grasps_without], [#r2(s2.mean_grasps_without)], verdict(calc.round(s2.mean_grasps_without, digits: 2) == s2.paper_mean_grasps_without),
+  [average grasps with ±20° error], [#s2.paper_mean_grasps], [#r2(s2.mean_grasps)], verdict(calc.round(s2.mean_grasps, digits: 2) == s2.paper_mean_grasps),
+  [share of trials identified correctly], [not stated], [#pct(s2.overall_correct)], [],
+  [misidentified / unidentified], [not stated], [#pct(s2.overall_misidentified) / #pct(s2.overall_unidentified)], [],
+  [most affected objects (by grasps)], [#ids(s2.paper_most_affected)], [#ids(s2.most_affected_by_grasps)], [#if s2.overlap_with_paper.len() > 0 [shared: #ids(s2.overlap_with_paper)] else [none shared]],
+  [average grasps, round objects (#ids(s2.round_objects))], [—], [#r2(s2.mean_grasps_round)], [],
+  [average grasps, objects with edges], [—], [#r2(s2.mean_grasps_not_round)], [],
+)
+
+*What agrees.* As in the paper, round objects shrug off the orientation error and objects with sharp,
+angular features do not: on average #r2(s2.mean_grasps_round) grasps for the round objects against
+#r2(s2.mean_grasps_not_round) for the others, and #pct(s2.correct_round) against #pct(s2.correct_not_round)
+correct. The reason is the one the paper gives: turning an edge by up to 20° moves its contact onto other
+sensors of the finger, while a circle turned by any angle presses the same sensors.
+
+*What does not, and why.* The simulated uncertainty costs far more than the paper's 4.08 grasps: only
+#pct(s2.bank_agreement) of the noisy grasps land in the cluster the dataset describes, against 100% in
+Scenario 1. The simulator's fingers are rigid links with a thin skin; a real under-actuated finger conforms
+to a turned face, and the paper's ±20° is a bound, not necessarily a uniform spread. The simulated numbers
+are predictions of this model, not estimates of the paper's hardware; no simulator parameter was adjusted to
+move them. #if s2.gave_up_trials > 0 [#s2.gave_up_trials efficiency trials gave up after 200 attempts and
+are left out of the averages, which are therefore lower bounds.]
+
 #v(1em)
 #text(size: 8pt, fill: gray)[Built by `nox -s reproduce` (the notebooks through papermill, then this
-Typst source). Sections 1–3 use the published Table 1 only; section 4 is simulated.]
+Typst source). Sections 1–3 use the published Table 1 only; sections 4–6 are simulated.]

@@ -75,3 +75,39 @@ def test_second_run_gives_byte_identical_results(paths, smoke_run, tmp_path):
     )
     for path in (again / "results").iterdir():
         assert path.read_bytes() == (smoke_run / "results" / path.name).read_bytes(), path.name
+
+
+def test_template_notebook_on_a_small_file(paths, tmp_path):
+    import papermill as pm
+
+    from hapnb.sim import Noise, simulate_grasps
+
+    grasps = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        objects=[1, 5, 11, 18],
+        poses=[1, 2, 5, 13],
+        repeats=3,
+        noise=Noise(sensor_noise=2.0),
+        seed=4,
+    )
+    data = tmp_path / "my_grasps.csv"
+    grasps.rename(columns={"object": "thing", "trial": "repeat"}).to_csv(data, index=False)
+    pm.execute_notebook(
+        str(paths.notebooks / "06-your-own-data.ipynb"),
+        str(tmp_path / "out.ipynb"),
+        parameters={
+            "data_path": str(data),
+            "object_col": "thing",
+            "trial_col": "repeat",
+            "k_max": 8,
+            "results_dir": str(tmp_path),
+            "figures_dir": str(tmp_path),
+        },
+        cwd=str(paths.notebooks),
+        kernel_name="python3",
+        progress_bar=False,
+    )
+    result = pd.read_csv(tmp_path / "template_identification.csv")
+    assert result["object"].tolist() == [1, 5, 11, 18]
+    assert set(result["outcome"]) <= {"correct", "misidentified", "unidentified"}

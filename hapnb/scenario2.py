@@ -1,0 +1,302 @@
+"""Xia et al. (2021) from raw readings: the simulated dataset and Scenario 2 (section 4.2.2).
+
+The dataset is built from simulated repeats at the exact poses
+(:data:`hapnb.sim.defaults.DATASET_NOISE`) by :class:`hapnb.descriptions.GraspDescriber`.
+Identification then grasps with the Scenario 2 uncertainty
+(:data:`hapnb.sim.defaults.SCENARIO2_NOISE`: +/- 20 degrees of orientation
+error), classifies each grasp to its nearest cluster and runs Algorithm 1 on
+the fitted descriptions, exactly as Scenario 1 does.
+
+To keep thousands of identification runs fast, the noisy grasps are drawn
+from a :class:`ClusterBank`: for every (object, pose), ``n`` independent
+noisy grasps are simulated in one batch and classified once; a measurement
+draws one of them uniformly at random (with replacement) with the caller's
+generator. With ``n`` in the hundreds this is indistinguishable from
+simulating a fresh grasp each time, and it is exact for the bank's own
+empirical distribution.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from sklearn.metrics import adjusted_rand_score
+
+from .descriptions import GraspDescriber
+from .identification import Measure, accuracy_evaluation, efficiency_evaluation, ig_policy
+from .sim import Noise, load_catalogue, simulate_grasps
+
+__all__ = [
+    "PAPER_SCENARIO2",
+    "ClusterBank",
+    "compare_descriptions",
+    "round_objects",
+    "scenario2_summary",
+    "scenario2_tables",
+    "wilson_interval",
+]
+
+
+@dataclass(frozen=True)
+class ClusterBank:
+    """Pre-classified noisy grasps: ``clusters[i, j, r]`` for object row i, pose column j.
+
+    Attributes
+    ----------
+    clusters : ndarray of shape (n_objects, n_poses, n)
+        Canonical cluster of each simulated grasp.
+    objects, poses : list
+        Object ids and pose ids, in the describer's row and column order.
+    """
+
+    clusters: np.ndarray
+    objects: list
+    poses: list
+
+    @classmethod
+    def simulate(
+        cls,
+        describer: GraspDescriber,
+        noise: Noise,
+        n: int,
+        seed: int,
+        *,
+        catalogue: str = "xia2021-objects",
+        hand: str = "reflex-takktile",
+    ) -> ClusterBank:
+        """Simulate ``n`` noisy grasps per (object, pose) and classify them.
+
+        Parameters
+        ----------
+        describer : GraspDescriber
+            Fitted on the dataset; its descriptions fix the object and pose order.
+        noise : Noise
+            Uncertainty of the identification grasps.
+        n : int
+            Grasps per (object, pose).
+        seed : int
+            Seed of the simulation.
+        catalogue, hand : str
+            What to simulate.
+        """
+        objects = list(describer.descriptions_.index)
+        poses = list(describer.descriptions_.columns)
+        cat = load_catalogue(catalogue)
+        grasps = simulate_grasps(
+            cat, hand, objects=objects, poses=poses, repeats=n, noise=noise, seed=seed
+        )
+        labels = describer.predict(grasps)
+        return cls(labels.reshape(len(objects), len(poses), n), objects, poses)
+
+    def measure(self, rng: np.random.Generator) -> Measure:
+        """A measurement ``(object row, pose column) -> cluster`` drawing from the bank."""
+        n = self.clusters.shape[2]
+
+        def measure(obj: int, pose: int) -> int:
+            return int(self.clusters[obj, pose, rng.integers(n)])
+
+        return measure
+
+    def agreement(self, descriptions: pd.DataFrame) -> pd.DataFrame:
+        """Share of the bank's grasps that land in the described cluster, per (object, pose)."""
+        hit = self.clusters == descriptions.to_numpy()[:, :, None]
+        return pd.DataFrame(
+            hit.mean(axis=2), index=descriptions.index, columns=descriptions.columns
+        )
+
+
+def wilson_interval(successes: np.ndarray, trials: np.ndarray, z: float = 1.96) -> tuple:
+    """Wilson score interval for binomial proportions (vectorised).
+
+    Returns
+    -------
+    low, high : ndarray
+    """
+    k = np.asarray(successes, dtype=float)
+    n = np.asarray(trials, dtype=float)
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return centre - half, centre + half
+
+
+def scenario2_tables(
+    describer: GraspDescriber,
+    bank: ClusterBank,
+    n_trials: int,
+    rng: np.random.Generator,
+    *,
+    max_attempts: int = 200,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Figure 7 (accuracy, Algorithm 3) and Figure 8 (efficiency, Algorithm 4) per object.
+
+    Parameters
+    ----------
+    describer : GraspDescriber
+        The fitted dataset.
+    bank : ClusterBank
+        Noisy, classified grasps.
+    n_trials : int
+        Trials per object for each procedure.
+    rng : numpy.random.Generator
+        Drives the draws from the bank.
+    max_attempts : int, default=200
+        Attempts after which an efficiency trial gives up (NaN).
+
+    Returns
+    -------
+    accuracy : DataFrame
+        ``object``, ``trials``, ``correct``, ``misidentified``, ``unidentified``,
+        ``correct_ci_low``, ``correct_ci_high`` (Wilson 95 %), ``mean_grasps``.
+    efficiency : DataFrame
+        ``object``, ``trials``, ``mean_grasps``, ``sd_grasps``, ``ci_low``,
+        ``ci_high`` (95 % interval of the mean, normal approximation),
+        ``median_grasps``, ``max_grasps``, ``gave_up``.
+    """
+    labels = describer.descriptions_.to_numpy()
+    names = list(describer.descriptions_.index)
+    measure = bank.measure(rng)
+    accuracy = accuracy_evaluation(labels, measure, ig_policy, n_trials, rng, object_names=names)
+    low, high = wilson_interval(accuracy["correct"] * n_trials, np.full(len(accuracy), n_trials))
+    accuracy["correct_ci_low"], accuracy["correct_ci_high"] = low, high
+    runs = efficiency_evaluation(
+        labels, measure, ig_policy, n_trials, rng, object_names=names, max_attempts=max_attempts
+    )
+    grouped = runs.groupby("object", sort=False)["grasps"]
+    mean, sd, count = grouped.mean(), grouped.std(ddof=1), grouped.count()
+    half = 1.96 * sd / np.sqrt(count)
+    efficiency = pd.DataFrame(
+        {
+            "object": mean.index,
+            "trials": n_trials,
+            "mean_grasps": mean.to_numpy(),
+            "sd_grasps": sd.to_numpy(),
+            "ci_low": (mean - half).to_numpy(),
+            "ci_high": (mean + half).to_numpy(),
+            "median_grasps": grouped.median().to_numpy(),
+            "max_grasps": grouped.max().to_numpy(),
+            "gave_up": (n_trials - count).to_numpy(),
+        }
+    )
+    return accuracy, efficiency
+
+
+def round_objects(catalogue: str = "xia2021-objects") -> dict[Any, bool]:
+    """Whether each object is round at every height it has (circles only).
+
+    Returns
+    -------
+    dict
+        Object id -> True if every non-empty section is a circle.
+    """
+    cat = load_catalogue(catalogue)
+    return {
+        obj.id: all(json.loads(sec.spec)["shape"] in ("circle", "empty") for sec in obj.sections)
+        for obj in cat.objects
+    }
+
+
+#: What the paper reports for Scenario 2 (section 4.2.2).
+PAPER_SCENARIO2 = {
+    "mean_grasps": 4.08,
+    "mean_grasps_without": 1.65,
+    "most_affected": [5, 6, 13, 14, 18],
+}
+
+
+def scenario2_summary(
+    accuracy: pd.DataFrame,
+    efficiency: pd.DataFrame,
+    without: pd.DataFrame,
+    round_flags: dict[Any, bool],
+    *,
+    n_most: int = 5,
+) -> dict[str, Any]:
+    """The Scenario 2 numbers the report sets beside the paper's.
+
+    Parameters
+    ----------
+    accuracy, efficiency : DataFrame
+        From :func:`scenario2_tables`.
+    without : DataFrame
+        ``object`` and ``grasps`` without uncertainty.
+    round_flags : dict
+        From :func:`round_objects`.
+    n_most : int, default=5
+        How many most-affected objects to name.
+
+    Returns
+    -------
+    dict
+    """
+    eff = efficiency.set_index("object")
+    acc = accuracy.set_index("object")
+    most = list(eff["mean_grasps"].sort_values(ascending=False, kind="stable").index[:n_most])
+    least_accurate = list(acc["correct"].sort_values(kind="stable").index[:n_most])
+    is_round = pd.Series({o: round_flags[o] for o in eff.index})
+    return {
+        "trials": int(eff["trials"].iloc[0]),
+        "mean_grasps": float(eff["mean_grasps"].mean()),
+        "mean_grasps_without": float(without["grasps"].mean()),
+        "overall_correct": float(acc["correct"].mean()),
+        "overall_misidentified": float(acc["misidentified"].mean()),
+        "overall_unidentified": float(acc["unidentified"].mean()),
+        "most_affected_by_grasps": [_plain(o) for o in most],
+        "least_accurate": [_plain(o) for o in least_accurate],
+        "paper_most_affected": PAPER_SCENARIO2["most_affected"],
+        "overlap_with_paper": sorted(
+            _plain(o) for o in set(most) & set(PAPER_SCENARIO2["most_affected"])
+        ),
+        "round_objects": [_plain(o) for o in is_round.index[is_round.to_numpy()]],
+        "mean_grasps_round": float(eff.loc[is_round.to_numpy(), "mean_grasps"].mean()),
+        "mean_grasps_not_round": float(eff.loc[~is_round.to_numpy(), "mean_grasps"].mean()),
+        "correct_round": float(acc.loc[is_round.to_numpy(), "correct"].mean()),
+        "correct_not_round": float(acc.loc[~is_round.to_numpy(), "correct"].mean()),
+        "paper_mean_grasps": PAPER_SCENARIO2["mean_grasps"],
+        "paper_mean_grasps_without": PAPER_SCENARIO2["mean_grasps_without"],
+        "gave_up_trials": int(eff["gave_up"].sum()),
+    }
+
+
+def _plain(value: Any) -> Any:
+    return value.item() if hasattr(value, "item") else value
+
+
+def compare_descriptions(published: pd.DataFrame, simulated: pd.DataFrame) -> dict[str, Any]:
+    """How a simulated Table 1 agrees with the published one.
+
+    Cluster ids are arbitrary in both, so the comparison is of partitions:
+    the adjusted Rand index over all (object, pose) cells, and, per object,
+    whether its poses fall into the same groups of equal clusters.
+
+    Returns
+    -------
+    dict
+        ``k_published``, ``k_simulated`` (distinct ids), ``adjusted_rand_index``,
+        ``same_pose_pattern`` (objects whose within-object pattern agrees),
+        ``different_pose_pattern``.
+    """
+    if published.shape != simulated.shape:
+        raise ValueError(f"tables differ in shape: {published.shape} vs {simulated.shape}")
+    pub, sim = published.to_numpy(), simulated.to_numpy()
+
+    def pattern(row: np.ndarray) -> tuple:
+        _, inverse = np.unique(row, return_inverse=True)
+        first = {}
+        return tuple(first.setdefault(v, len(first)) for v in inverse.tolist())
+
+    same = [
+        o for o, a, b in zip(published.index, pub, sim, strict=True) if pattern(a) == pattern(b)
+    ]
+    different = [o for o in published.index if o not in same]
+    return {
+        "k_published": int(np.unique(pub).size),
+        "k_simulated": int(np.unique(sim).size),
+        "adjusted_rand_index": float(adjusted_rand_score(pub.ravel(), sim.ravel())),
+        "same_pose_pattern": [_plain(o) for o in same],
+        "different_pose_pattern": [_plain(o) for o in different],
+    }
