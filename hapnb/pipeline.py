@@ -52,6 +52,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
         {"repeats": 3, "k_max": 30, "bank_size": 8, "n_trials": 3},
     ),
     NotebookRun("06-your-own-data.ipynb", {}, {"k_max": 20}),
+    NotebookRun("07-beam-study.ipynb", {"calibration_steps": 8}, {"calibration_steps": 1}),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.
@@ -141,7 +142,8 @@ def run_notebooks(
 def build_reports(paths: ProjectPaths, names: Iterable[str] = REPORTS) -> list[Path]:
     """Compile the Typst reports in ``reports/`` into PDFs beside them.
 
-    The sources read ``results/`` and ``figures/`` relative to ``reports/``.
+    The sources read ``results/`` and ``figures/`` relative to ``reports/``, and
+    the published tables in ``../data/external/`` (Typst's root is the project).
 
     Parameters
     ----------
@@ -162,7 +164,7 @@ def build_reports(paths: ProjectPaths, names: Iterable[str] = REPORTS) -> list[P
         source = paths.reports / name
         pdf = source.with_suffix(".pdf")
         tmp = pdf.with_name(f".{pdf.name}.tmp")
-        typst.compile(str(source), output=str(tmp), root=str(paths.reports))
+        typst.compile(str(source), output=str(tmp), root=str(paths.root))
         tmp.replace(pdf)
         print(f"[hapnb] built {pdf}", flush=True)
         built.append(pdf)

@@ -1,29 +1,138 @@
 // Report: the beam study (next best Angle-of-Approach for truss beam members).
-// Built by `nox -s reproduce`; figures and numbers come from reports/figures and reports/results.
+// Built by `nox -s reproduce`; every number is read from reports/results/.
 #set document(title: "hapnb — the beam study", date: none)
 #set page(paper: "a4", margin: 2cm, numbering: "1")
 #set text(size: 10pt)
 #set heading(numbering: "1.")
+#show table.cell.where(y: 0): strong
 
 #let sim = json("results/sim_summary.json")
+#let sg = json("results/beams_single_glance.json")
+#let cal = csv("results/beams_calibration.csv", row-type: dictionary)
+#let t2 = csv("results/table2_threshold_sweep.csv", row-type: dictionary)
+#let cs = json("results/beams_case_studies.json")
+#let paper2 = csv("../data/external/beams_table2_printed.csv", row-type: dictionary)
+#let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
+#let r2(x) = str(calc.round(x, digits: 2))
+#let verdict(ok) = if ok { text(fill: rgb("#1a7f37"), weight: "bold")[matches] } else { text(fill: rgb("#b42318"), weight: "bold")[differs] }
 
 #align(center)[
   #text(size: 16pt, weight: "bold")[The beam study with hapnb]\
-  #text(size: 10pt)[Next best Angle-of-Approach for beam members in truss structures]
+  #text(size: 10pt)[Next best Angle-of-Approach for touch-based identification of beam members]
 ]
 
-*Status.* This report holds what is built so far for the beam study: the simulated gripper and the
-#sim.n_beams beam members of Table I at #sim.n_beam_poses approach angles. The random-forest votes,
-the information of eq. 1–3, Table II and the case studies are not reproduced yet.
+*What this is.* The beam paper's method, reproduced end to end on *simulated* FSR data: the paper's
+readings are not public. Every figure and number here comes from the simulator, the forest and the
+decision loop of `hapnb`, and is set beside the paper's where a comparison means something. Simulated
+numbers are predictions of the model, not measurements of the paper's gripper.
 
-= Simulated data
+= Data (Table I)
 
-The paper's FSR readings are not public. `hapnb.sim` simulates the soft two-finger gripper
-(#sim.gripper_sensors FSRs: six on each proximal and three on each distal phalanx) closing to a power
-grasp at a set distance on each member's cross-section, declared in
-`hapnb/sim/catalogues/beams_table1.toml`. Table I prints "T" twice; its second pair, collected from
-0° to −170° (a section symmetric under 180°), is the I section the text names, and is modelled as
-such. *Everything in this report is simulated, not the paper's data.*
+The soft two-finger gripper (#sim.gripper_sensors FSRs: six on each proximal and three on each distal
+phalanx) closes to a power grasp at a set distance on the #sim.n_beams members of Table I
+(`hapnb/sim/catalogues/beams_table1.toml`). Table I prints "T" twice; its second pair, collected from
+0° to −170° (a section symmetric under 180°), is the I section the text names. The symmetry of each
+section is derived from its geometry, not declared: L and T none, I 180°, square and "+" 90°. It agrees
+with Table I's AoA ranges, giving #sg.n_unique_pairs unique beam-angle pairs, expanded to #sg.n_pairs by
+copying the data of the AoA each repeated AoA repeats, with N#sub[g] = 10 grasps per collected AoA.
+
+*The one calibration.* The simulator's noise and sag are unknown. Sag is left at zero; the scale of the
+noise (`hapnb.sim.defaults.BEAM_NOISE`: 8 FSR counts, 0.5° and 0.5 mm of re-placement) was calibrated
+once, by bisection, against the paper's single-glance accuracy on the 207 unique pairs (88.4%). No scale
+reaches it: even at #str(calc.round(100 * sg.noise_scale, digits: 2))% of the planned noise the accuracy is
+#pct(sg.accuracy_207), and without any noise it is still below 92%. The bisection therefore drives the
+noise to almost nothing (scale #str(calc.round(sg.noise_scale, digits: 4))). The gap is structural: the
+simulated gripper gives identical readings at some AoAs of different members (where it barely touches
+them, or touches a part two sections share), which no amount of averaging separates.
+
+#table(columns: 3, align: (right, right, right),
+  [noise scale], [accuracy, 324 pairs], [accuracy, 207 pairs],
+  ..cal.map(r => (str(calc.round(float(r.scale), digits: 5)), pct(float(r.accuracy_324)), pct(float(r.accuracy_207)))).flatten(),
+)
+
+= A single haptic glance (section V-A, Fig. 5)
+
+A random forest of 100 trees is trained on 90% of the complete set and tested on the other 10%: one of
+the 10 grasps of every collected pair, with all its copies at the repeated AoAs, so that every one of the
+324 pairs has a test grasp and no test grasp has an identical copy in training under another label.
+
+#figure(image("figures/beams_confusion.png", width: 88%), caption: [Fig. 5 on simulated data. Simulated data.])
+
+#table(columns: 4, align: (left, right, right, left),
+  [single-glance accuracy], [paper], [simulated], [],
+  [324 beam-angle pairs], [54.24%], [#pct(sg.accuracy_324)], verdict(calc.abs(sg.accuracy_324 - 0.5424) < 0.005),
+  [207 pairs, symmetric repeats merged (calibration target)], [88.4%], [#pct(sg.accuracy_207)], verdict(calc.abs(sg.accuracy_207 - 0.884) < 0.005),
+)
+The 324-pair accuracy cannot exceed 207/324 = 63.9% for any classifier: a test grasp of a square or "+"
+member is one of four identical copies and of an I member one of two, and the forest can only guess which.
+The red diagonals of the figure are exactly those guesses.
+
+*Votes and `predict_proba`.* The votes are the shares of trees whose own prediction is each class.
+scikit-learn's `predict_proba` averages the trees' class probabilities instead. The two are equal for fully
+grown trees only if every leaf is pure. Here they differ by up to #r2(sg.votes_vs_predict_proba_max_difference)
+(#r2(sg.votes_vs_predict_proba_max_difference_symmetric) on symmetric members,
+#r2(sg.votes_vs_predict_proba_max_difference_asymmetric) on the others): identical readings with different labels
+(the symmetric copies, and AoAs the gripper cannot tell apart) leave mixed leaves that no split can purify.
+The loop uses the votes.
+
+= Multiple haptic glances (Table II)
+
+The loop of Fig. 2 starts once from every one of the 324 pairs, using the test grasps as glance data, as
+the paper does. After each glance the classes with votes above τ are kept. The loop stops on a single
+class, or on classes that are all repeated AoAs of one symmetric member. Otherwise it turns the gripper by
+the AoA shift with the largest information I#sub[a] (eqs. 1–3). *Candidate carry-over*, which the paper
+leaves open: candidates are hypotheses about the current pose. After a turn by Δ each candidate (beam, θ)
+becomes (beam, θ + Δ), and the new glance keeps those of them it votes above τ. If none is kept, the new
+glance's classes of the same members are used (as Fig. 9 "discounts" a vote for another member). If there
+are none of those either, the new glance alone is used.
+
+#table(columns: 10, align: right,
+  [τ], [1], [2], [3], [4], [5], [> 5], [misclassified], [all votes < τ], [mean glances],
+  ..t2.map(r => (pct(float(r.tau)), r.glances_1, r.glances_2, r.glances_3, r.glances_4, r.glances_5,
+                 r.glances_more_than_5, r.misclassified, r.all_below, r2(float(r.mean_glances)))).flatten(),
+)
+The paper's Table II, as printed (`data/external/beams_table2_printed.csv`):
+
+#table(columns: 8, align: right,
+  [τ], [1], [2], [3], [4], [5], [misclassified], [all votes < τ],
+  ..paper2.map(r => (pct(float(r.tau)), r.glances_1, r.glances_2, r.glances_3, r.glances_4, r.glances_5,
+                     r.misclassified, r.all_below)).flatten(),
+)
+
+#let s15 = t2.find(r => calc.abs(float(r.tau) - 0.15) < 1e-9)
+#let p15 = paper2.find(r => calc.abs(float(r.tau) - 0.15) < 1e-9)
+#table(columns: 4, align: (left, right, right, left),
+  [at τ = 15%], [paper], [simulated], [],
+  [identified with one glance], [#p15.glances_1], [#s15.glances_1], verdict(p15.glances_1 == s15.glances_1),
+  [misclassified], [#p15.misclassified], [#s15.misclassified], verdict(p15.misclassified == s15.misclassified),
+  [all votes below τ], [#p15.all_below], [#s15.all_below], verdict(p15.all_below == s15.all_below),
+  [average glances], [1.19], [#r2(float(s15.mean_glances))], verdict(calc.round(float(s15.mean_glances), digits: 2) == 1.19),
+)
+Every simulated row adds up to 324, counting a column for runs still unresolved after 10 glances. The trends
+match the paper's. Most pairs are settled by one glance. Raising τ settles more at once, but leaves more
+starts with every vote below τ. What differs: the simulated first glances are less certain (single-glance
+accuracy #pct(sg.accuracy_207) against 88.4%). The simulated forest's wrong votes more often stand above τ
+alone, so more starts end misclassified. Runs of more than two glances are rarer in the simulation than in
+the paper.
+
+= Case studies (Figs. 8 and 9, τ = 15%)
+
+#let case(c) = [#c.glances glance(s), #c.outcome as #c.answer.join(", ")]
+- *T 50 × 50 at 180°* (the paper: votes for T, L and I members, then a 90° turn settles it): simulated,
+  #case(cs.t50_180). The first glance's votes above τ: #cs.t50_180.first_votes.pairs().map(p => p.at(0) + " " + pct(p.at(1))).join(", ").
+- *L 50 × 50 at −100°* (the paper: −100° against −140°, then three more glances): simulated,
+  #case(cs.l50_minus100).
+
+In the simulated data neither of the paper's two hard starts is hard: the simulated gripper's readings at
+these AoAs are distinct. The start that needs the most glances at τ = 15% is shown instead:
+#cs.hardest.beam at #cs.hardest.start°, #case(cs.hardest), turning by #cs.hardest.shifts.map(str).join(", ")°.
+
+#figure(image("figures/beams_case_hardest.png", width: 100%), caption: [The hardest simulated start: votes above τ
+after each glance (left) and the information of every candidate shift (right). Simulated data.])
+#figure(image("figures/beams_case_t50.png", width: 80%), caption: [Fig. 8's start on simulated data. Simulated data.])
+#figure(image("figures/beams_case_l50.png", width: 80%), caption: [Fig. 9's start on simulated data. Simulated data.])
+
+= The simulated gripper
 
 #figure(image("figures/sim_beams_gallery.png", width: 100%),
   caption: [Simulated grasps of the beam members (sensors coloured by FSR count). Simulated data.])

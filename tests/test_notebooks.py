@@ -111,3 +111,13 @@ def test_template_notebook_on_a_small_file(paths, tmp_path):
     result = pd.read_csv(tmp_path / "template_identification.csv")
     assert result["object"].tolist() == [1, 5, 11, 18]
     assert set(result["outcome"]) <= {"correct", "misidentified", "unidentified"}
+
+
+def test_beam_results_files(smoke_run):
+    table = pd.read_csv(smoke_run / "results" / "table2_threshold_sweep.csv")
+    assert list(table["tau"]) == [0.10, 0.15, 0.20, 0.25, 0.30]
+    assert (table["total"] == 324).all()
+    single = json.loads((smoke_run / "results" / "beams_single_glance.json").read_text())
+    assert single["n_pairs"] == 324
+    assert single["n_unique_pairs"] == 207
+    assert 0 <= single["accuracy_324"] <= 207 / 324 + 1e-9  # symmetric copies cap it
