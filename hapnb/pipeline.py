@@ -53,6 +53,19 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
     ),
     NotebookRun("06-your-own-data.ipynb", {}, {"k_max": 20}),
     NotebookRun("07-beam-study.ipynb", {"calibration_steps": 8}, {"calibration_steps": 1}),
+    NotebookRun(
+        "08-comparison-objects.ipynb",
+        {"bank_size": 100, "n_trials": 20},
+        {
+            "repeats": 3,
+            "codebook_k": 40,
+            "bank_size": 6,
+            "n_trials": 1,
+            "orientation_levels": [0.0, 20.0],
+            "sensor_levels": [10.0],
+            "n_jobs": 1,
+        },
+    ),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.

@@ -56,6 +56,7 @@ class ClusterBank:
     clusters: np.ndarray
     objects: list
     poses: list
+    codes: np.ndarray | None = None
 
     @classmethod
     def simulate(
@@ -67,6 +68,7 @@ class ClusterBank:
         *,
         catalogue: str = "xia2021-objects",
         hand: str = "reflex-takktile",
+        codebook: GraspDescriber | None = None,
     ) -> ClusterBank:
         """Simulate ``n`` noisy grasps per (object, pose) and classify them.
 
@@ -82,6 +84,8 @@ class ClusterBank:
             Seed of the simulation.
         catalogue, hand : str
             What to simulate.
+        codebook : GraspDescriber, optional
+            A second, finer clustering of the same grasps, stored as ``codes``.
         """
         objects = list(describer.descriptions_.index)
         poses = list(describer.descriptions_.columns)
@@ -89,15 +93,23 @@ class ClusterBank:
         grasps = simulate_grasps(
             cat, hand, objects=objects, poses=poses, repeats=n, noise=noise, seed=seed
         )
-        labels = describer.predict(grasps)
-        return cls(labels.reshape(len(objects), len(poses), n), objects, poses)
+        shape = (len(objects), len(poses), n)
+        labels = describer.predict(grasps).reshape(shape)
+        codes = None if codebook is None else codebook.predict(grasps).reshape(shape)
+        return cls(labels, objects, poses, codes)
 
-    def measure(self, rng: np.random.Generator) -> Measure:
-        """A measurement ``(object row, pose column) -> cluster`` drawing from the bank."""
-        n = self.clusters.shape[2]
+    def measure(self, rng: np.random.Generator, *, codes: bool = False) -> Measure:
+        """A measurement ``(object row, pose column) -> cluster`` drawing from the bank.
+
+        With ``codes=True`` it returns the finer codebook's code of the drawn grasp.
+        """
+        table = self.codes if codes else self.clusters
+        if table is None:
+            raise ValueError("this bank was simulated without a codebook")
+        n = table.shape[2]
 
         def measure(obj: int, pose: int) -> int:
-            return int(self.clusters[obj, pose, rng.integers(n)])
+            return int(table[obj, pose, rng.integers(n)])
 
         return measure
 

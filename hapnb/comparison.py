@@ -1,0 +1,332 @@
+"""Every policy x identifier pair on the same simulated data, with and without uncertainty.
+
+For the 23 objects of Xia et al. (2021): the dataset (descriptions, clusters)
+is the one of :mod:`hapnb.scenario2`. Hard elimination works on the
+descriptions' clusters, as in the paper. The Bayesian identifier observes each
+grasp through a finer *codebook* (K-means with more clusters, fitted on the
+same dataset): the descriptions' coarse clusters throw away differences (the
+bump on object 10's cap) that a probabilistic model can use. For each uncertainty setting, two
+independent banks of classified grasps are simulated under that setting: a
+*training* bank, from which the Bayesian identifier learns its measurement
+model P(cluster | object, pose) (the robot's practice grasps), and a *test*
+bank from which every identification draws its measurements. Hard elimination
+uses the dataset's descriptions and nothing else, as in the paper.
+
+Each pair is scored on the same draws: accuracy (Algorithm 3: one attempt per
+trial) and grasps to a correct answer, restarting after every failure
+(Algorithm 4). :func:`sweep` runs settings through joblib, so the same code
+uses a local process pool or, inside ``joblib.parallel_config(backend="dask")``,
+a dask cluster.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pandas as pd
+from joblib import Parallel, delayed
+from tqdm.auto import tqdm
+
+from .descriptions import GraspDescriber
+from .identification import exact_measure
+from .references import expected_random_grasps, optimal_policy
+from .scenario2 import ClusterBank, wilson_interval
+from .sim import Noise
+from .strategies import (
+    BayesIdentifier,
+    EIGPolicy,
+    EliminationIdentifier,
+    IGPolicy,
+    RandomPolicy,
+    VariancePolicy,
+    learn_likelihood,
+    run,
+)
+
+__all__ = [
+    "OBJECT_STRATEGIES",
+    "ObjectSetting",
+    "evaluate_pair",
+    "expected_features",
+    "gap_to_optimum",
+    "object_setting",
+    "sweep",
+]
+
+#: (policy, identifier) pairs compared on the objects; the first is the paper's method.
+OBJECT_STRATEGIES: tuple[tuple[str, str], ...] = (
+    ("IG", "elimination"),
+    ("random", "elimination"),
+    ("variance", "elimination"),
+    ("EIG", "elimination"),
+    ("IG", "Bayes"),
+    ("random", "Bayes"),
+    ("variance", "Bayes"),
+    ("EIG", "Bayes"),
+)
+
+
+@dataclass
+class ObjectSetting:
+    """Everything one uncertainty setting needs."""
+
+    name: str
+    labels: np.ndarray
+    likelihood: np.ndarray
+    test: ClusterBank
+    labels_likelihood: np.ndarray
+    expected: np.ndarray
+    budget: int
+    confidence: float
+
+
+def expected_features(describer: GraspDescriber, grasps: pd.DataFrame) -> np.ndarray:
+    """Mean normalised readings of each (object, pose): shape (n_objects, n_poses, n_features)."""
+    features = describer.scaler_.transform(grasps[describer.feature_columns_].to_numpy(float))
+    frame = pd.DataFrame(features).assign(
+        object=grasps["object"].to_numpy(), pose=grasps["pose"].to_numpy()
+    )
+    mean = frame.groupby(["object", "pose"]).mean()
+    objects = list(describer.descriptions_.index)
+    poses = list(describer.descriptions_.columns)
+    return np.stack([np.stack([mean.loc[(o, p)].to_numpy() for p in poses]) for o in objects])
+
+
+def object_setting(
+    name: str,
+    describer: GraspDescriber,
+    codebook: GraspDescriber,
+    grasps: pd.DataFrame,
+    noise: Noise,
+    *,
+    bank_size: int,
+    seed: int,
+    alpha: float = 0.5,
+    budget: int = 30,
+    confidence: float = 0.99,
+) -> ObjectSetting:
+    """Simulate the training and test banks of one setting and learn the model."""
+    train = ClusterBank.simulate(describer, noise, bank_size, seed=seed, codebook=codebook)
+    test = ClusterBank.simulate(describer, noise, bank_size, seed=seed + 1, codebook=codebook)
+    likelihood = learn_likelihood(train.codes, codebook.n_clusters_, alpha)
+    labels_likelihood = learn_likelihood(train.clusters, describer.n_clusters_, alpha)
+    return ObjectSetting(
+        name,
+        describer.descriptions_.to_numpy(),
+        likelihood,
+        test,
+        labels_likelihood,
+        expected_features(describer, grasps),
+        budget,
+        confidence,
+    )
+
+
+def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
+    if identifier == "elimination":
+        ident: Any = EliminationIdentifier(s.labels)
+        eig = EIGPolicy.from_labels(s.labels)
+    else:
+        ident = BayesIdentifier(s.likelihood, confidence=s.confidence)
+        eig = EIGPolicy(s.likelihood)
+    policies: dict[str, Callable[[], Any]] = {
+        "IG": lambda: IGPolicy(s.labels),
+        "random": RandomPolicy,
+        "variance": lambda: VariancePolicy(s.expected),
+        "EIG": lambda: eig,
+    }
+    return policies[policy](), ident
+
+
+def evaluate_pair(
+    policy: str,
+    identifier: str,
+    setting: ObjectSetting,
+    n_trials: int,
+    seed: int,
+    *,
+    max_attempts: int = 50,
+) -> dict[str, Any]:
+    """Accuracy (Algorithm 3) and grasps to a correct answer (Algorithm 4) of one pair.
+
+    Returns
+    -------
+    dict
+        ``policy``, ``identifier``, ``uncertainty``, ``trials`` (per object),
+        ``accuracy``, ``acc_ci_low``/``acc_ci_high`` (Wilson 95 %),
+        ``unidentified``, ``mean_grasps``, ``ci_low``/``ci_high`` (95 % of the mean),
+        ``gave_up`` (trials still wrong after ``max_attempts`` attempts; they count
+        the grasps they spent, so ``mean_grasps`` is then a lower bound).
+    """
+    pol, ident = _make(policy, identifier, setting)
+    rng = np.random.default_rng(seed)
+    measure = setting.test.measure(rng, codes=identifier == "Bayes")
+    n_obj, n_pose = setting.labels.shape
+    budget = setting.budget if ident.allows_repeats else n_pose
+    correct = unidentified = 0
+    grasps: list[float] = []
+    gave_up = 0
+    for obj in range(n_obj):
+        for _ in range(n_trials):
+            first = run(ident, pol, measure, obj, rng, n_actions=n_pose, budget=budget)
+            correct += first.answer == obj
+            unidentified += first.answer is None
+            total, ok = first.grasps, first.answer == obj
+            attempts = 1
+            while not ok and attempts < max_attempts:
+                again = run(ident, pol, measure, obj, rng, n_actions=n_pose, budget=budget)
+                total += again.grasps
+                ok = again.answer == obj
+                attempts += 1
+            grasps.append(total)  # a trial that gave up counts what it spent: a lower bound
+            gave_up += not ok
+    n = n_obj * n_trials
+    lo, hi = wilson_interval(np.array([correct]), np.array([n]))
+    g = np.asarray(grasps, dtype=float)
+    half = 1.96 * g.std(ddof=1) / np.sqrt(g.size) if g.size > 1 else np.nan
+    return {
+        "policy": policy,
+        "identifier": identifier,
+        "uncertainty": setting.name,
+        "trials": n_trials,
+        "accuracy": correct / n,
+        "acc_ci_low": float(lo[0]),
+        "acc_ci_high": float(hi[0]),
+        "unidentified": unidentified / n,
+        "mean_grasps": float(g.mean()) if g.size else np.nan,
+        "ci_low": float(g.mean() - half) if g.size else np.nan,
+        "ci_high": float(g.mean() + half) if g.size else np.nan,
+        "gave_up": gave_up,
+    }
+
+
+def _setting_task(
+    name: str,
+    describer: GraspDescriber,
+    codebook: GraspDescriber,
+    grasps: pd.DataFrame,
+    noise: Noise,
+    bank_size: int,
+    seed: int,
+    n_trials: int,
+    strategies: Sequence[tuple[str, str]],
+) -> list[dict[str, Any]]:
+    setting = object_setting(
+        name, describer, codebook, grasps, noise, bank_size=bank_size, seed=seed
+    )
+    rows = []
+    for policy, identifier in strategies:
+        # The same seed for every pair: they draw from the bank in the same stream.
+        row = evaluate_pair(policy, identifier, setting, n_trials, seed=seed + 100)
+        row["orientation_error"] = noise.orientation_error
+        row["sensor_noise"] = noise.sensor_noise
+        rows.append(row)
+    return rows
+
+
+def sweep(
+    settings: Sequence[tuple[str, Noise]],
+    describer: GraspDescriber,
+    codebook: GraspDescriber,
+    grasps: pd.DataFrame,
+    *,
+    bank_size: int,
+    n_trials: int,
+    seed: int,
+    strategies: Sequence[tuple[str, str]] = OBJECT_STRATEGIES,
+    n_jobs: int = 2,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Every strategy under every setting, one joblib task per setting, with a progress bar.
+
+    Parameters
+    ----------
+    settings : sequence of (name, Noise)
+        The uncertainty settings.
+    describer, codebook, grasps
+        The fitted dataset, the Bayesian identifier's finer codebook, and the grasps.
+    bank_size, n_trials, seed
+        Grasps per (object, pose) in each bank; trials per object; base seed
+        (setting k uses ``seed + 1000 k``).
+    strategies : sequence of (policy, identifier)
+        The pairs.
+    n_jobs : int, default=2
+        joblib workers (the backend in force decides where they run).
+    progress : bool, default=True
+        Show a progress bar over settings.
+
+    Returns
+    -------
+    DataFrame
+        One row per (setting, policy, identifier).
+    """
+    tasks = (
+        delayed(_setting_task)(
+            name,
+            describer,
+            codebook,
+            grasps,
+            noise,
+            bank_size,
+            seed + 1000 * k,
+            n_trials,
+            strategies,
+        )
+        for k, (name, noise) in enumerate(settings)
+    )
+    results = Parallel(n_jobs=n_jobs, return_as="generator")(tasks)
+    rows: list[dict[str, Any]] = []
+    for part in tqdm(
+        results, total=len(settings), desc="uncertainty settings", disable=not progress
+    ):
+        rows.extend(part)
+    return pd.DataFrame(rows)
+
+
+def gap_to_optimum(
+    labels: np.ndarray, name: str, expected: np.ndarray | None = None
+) -> pd.DataFrame:
+    """Mean grasps of each policy with exact measurements, beside the optimum.
+
+    Parameters
+    ----------
+    labels : ndarray of shape (n_objects, n_poses)
+        A label table.
+    name : str
+        What the table is (a column of the result).
+    expected : ndarray, optional
+        Expected readings per (object, pose), for the variance policy.
+
+    Returns
+    -------
+    DataFrame
+        ``table``, ``policy``, ``mean_grasps``, ``optimum``, ``gap`` (relative).
+    """
+    n_obj, n_pose = labels.shape
+    optimum = optimal_policy(labels).mean_grasps
+    measure = exact_measure(labels)
+    rng = np.random.default_rng(0)
+    policies: dict[str, Any] = {"IG": IGPolicy(labels), "EIG": EIGPolicy.from_labels(labels)}
+    if expected is not None:
+        policies["variance"] = VariancePolicy(expected)
+    rows = []
+    for pname, pol in policies.items():
+        grasps = [
+            run(
+                EliminationIdentifier(labels), pol, measure, o, rng, n_actions=n_pose, budget=n_pose
+            ).grasps
+            for o in range(n_obj)
+        ]
+        rows.append({"policy": pname, "mean_grasps": float(np.mean(grasps))})
+    rows.append(
+        {
+            "policy": "random (exact expectation)",
+            "mean_grasps": float(np.mean(expected_random_grasps(labels))),
+        }
+    )
+    out = pd.DataFrame(rows).assign(table=name, optimum=optimum)
+    out["gap"] = out["mean_grasps"] / out["optimum"] - 1
+    return out[["table", "policy", "mean_grasps", "optimum", "gap"]]
