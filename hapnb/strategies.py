@@ -85,7 +85,10 @@ class Policy(Protocol):
     """What every policy offers."""
 
     def choose(
-        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,
     ) -> int | None:
         """The next action among ``available`` (a boolean mask), or None to stop."""
 
@@ -284,7 +287,10 @@ class IGPolicy:
     labels: np.ndarray
 
     def choose(
-        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - one signature for every policy
     ) -> int | None:
         return choose_pose_ig(self.labels, identifier.candidates(), available)
 
@@ -295,7 +301,7 @@ class RandomPolicy:
 
     def choose(
         self,
-        identifier: Identifier,
+        identifier: Identifier,  # noqa: ARG002 - the baseline ignores the belief
         available: np.ndarray,
         rng: np.random.Generator,
     ) -> int | None:
@@ -326,7 +332,10 @@ class EIGPolicy:
         return cls(labels=np.asarray(labels), **kwargs)  # type: ignore[arg-type]
 
     def choose(
-        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - one signature for every policy
     ) -> int | None:
         if self.labels is not None:
             gain = expected_information_gain_exact(identifier.belief(), self.labels)
@@ -354,7 +363,10 @@ class VariancePolicy:
     expected: np.ndarray
 
     def choose(
-        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - one signature for every policy
     ) -> int | None:
         cands = np.flatnonzero(identifier.candidates())
         if cands.size < 2:
