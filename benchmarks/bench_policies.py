@@ -37,15 +37,31 @@ def mean_grasps(labels: np.ndarray, policy: object) -> float:
     measure = exact_measure(labels)
     rng = np.random.default_rng(0)
     n_obj, n_pose = labels.shape
-    return float(np.mean([run(EliminationIdentifier(labels), policy, measure, o, rng,
-                              n_actions=n_pose, budget=n_pose).grasps for o in range(n_obj)]))
+    return float(
+        np.mean(
+            [
+                run(
+                    EliminationIdentifier(labels),
+                    policy,
+                    measure,
+                    o,
+                    rng,
+                    n_actions=n_pose,
+                    budget=n_pose,
+                ).grasps
+                for o in range(n_obj)
+            ]
+        )
+    )
 
 
 def ratios(labels: np.ndarray) -> tuple[float, float]:
     """(EIG / optimum, IG / optimum) average grasps on one table."""
     best = optimal_policy(labels).mean_grasps
-    return (mean_grasps(labels, EIGPolicy.from_labels(labels)) / best,
-            mean_grasps(labels, IGPolicy(labels)) / best)
+    return (
+        mean_grasps(labels, EIGPolicy.from_labels(labels)) / best,
+        mean_grasps(labels, IGPolicy(labels)) / best,
+    )
 
 
 def best_time(func, repeats: int = 5) -> float:
@@ -74,12 +90,16 @@ def main() -> None:
             labels = rng.integers(0, n_clusters, size=(n_objects, n_poses))
             found.append(ratios(labels))
         found = np.array(found)
-        print(f"{args.tables} random tables ({n_objects} objects x {n_poses} poses, "
-              f"{n_clusters} clusters):")
+        print(
+            f"{args.tables} random tables ({n_objects} objects x {n_poses} poses, "
+            f"{n_clusters} clusters):"
+        )
         for name, col in (("EIG", 0), ("IG", 1)):
             r = found[:, col]
-            print(f"  {name} / optimum: mean {r.mean():.4f}, worst {r.max():.4f}, "
-                  f"share within 2%: {np.mean(r <= 1.02):.3f}")
+            print(
+                f"  {name} / optimum: mean {r.mean():.4f}, worst {r.max():.4f}, "
+                f"share within 2%: {np.mean(r <= 1.02):.3f}"
+            )
 
     print("one pose choice (full candidate set), seconds:")
     print(f"  {'objects':>8} {'poses':>6} {'EIG exact':>10} {'IG (Alg. 1)':>12}")

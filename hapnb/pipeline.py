@@ -66,6 +66,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "n_jobs": 1,
         },
     ),
+    NotebookRun("09-comparison-beams.ipynb", {"n_trials": 1}, {"noise_scales": [1.0], "n_jobs": 1}),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.

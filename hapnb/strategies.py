@@ -47,9 +47,11 @@ __all__ = [
     "EliminationIdentifier",
     "IGPolicy",
     "Identifier",
+    "Observing",
     "Policy",
     "RandomPolicy",
     "Run",
+    "StartAt",
     "VariancePolicy",
     "expected_information_gain",
     "expected_information_gain_exact",
@@ -192,6 +194,7 @@ class EliminationIdentifier:
 
     labels: np.ndarray
     allows_repeats: bool = False
+    groups: np.ndarray | None = None
     mask: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -213,10 +216,14 @@ class EliminationIdentifier:
         return self.mask
 
     def finished(self) -> bool:
+        if self.groups is not None:
+            return np.unique(self.groups[self.mask]).size <= 1
         return self.mask.sum() <= 1
 
     def answer(self) -> int | None:
         rows = np.flatnonzero(self.mask)
+        if self.groups is not None:
+            return int(rows[0]) if rows.size and np.unique(self.groups[rows]).size == 1 else None
         return int(rows[0]) if rows.size == 1 else None
 
 
@@ -354,6 +361,9 @@ class EIGPolicy:
 class VariancePolicy:
     """The beam paper's eqs. 1-3 on expected readings: largest summed variance over candidates.
 
+    As in the paper, the action just taken (the current perceived AoA) is
+    excluded.
+
     Parameters
     ----------
     expected : ndarray of shape (n_hypotheses, n_actions, n_sensors)
@@ -361,6 +371,7 @@ class VariancePolicy:
     """
 
     expected: np.ndarray
+    last: int | None = None
 
     def choose(
         self,
@@ -372,10 +383,50 @@ class VariancePolicy:
         if cands.size < 2:
             return None
         info = self.expected[cands].var(axis=0).sum(axis=-1)  # (n_actions,)
-        info = np.where(available, info, -np.inf)
+        allowed = available.copy()
+        if self.last is not None:
+            allowed[self.last] = False
+        info = np.where(allowed, info, -np.inf)
         if not np.isfinite(info).any() or info.max() <= 0:
             return None
-        return int(np.argmax(info >= info.max() - 1e-12))
+        self.last = int(np.argmax(info >= info.max() - 1e-12))
+        return self.last
+
+
+@dataclass
+class Observing:
+    """An identifier that sees measurements through a lookup table.
+
+    Measurements are indices of raw grasps (e.g. rows of a bank); each
+    identifier reads them through its own model: the cluster, the codebook
+    code or the forest's votes of that grasp.
+    """
+
+    inner: Identifier
+    lookup: np.ndarray
+
+    def __getattr__(self, name: str) -> object:
+        return getattr(self.inner, name)
+
+    def update(self, action: int, observation: int) -> None:
+        self.inner.update(action, int(self.lookup[observation]))
+
+
+@dataclass
+class StartAt:
+    """A policy whose first action is fixed (the first glance at the start pose)."""
+
+    policy: Policy
+    first: int = 0
+    count: int = 0
+
+    def choose(
+        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+    ) -> int | None:
+        self.count += 1
+        if self.count == 1:
+            return self.first
+        return self.policy.choose(identifier, available, rng)
 
 
 @dataclass(frozen=True)
@@ -426,6 +477,10 @@ def run(
     identifier.reset()
     if hasattr(policy, "last"):
         policy.last = None
+    if hasattr(policy, "count"):
+        policy.count = 0
+    if hasattr(policy, "policy") and hasattr(policy.policy, "last"):
+        policy.policy.last = None
     available = np.ones(n_actions, dtype=bool)
     actions: list[int] = []
     while not identifier.finished() and len(actions) < budget:

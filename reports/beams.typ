@@ -136,3 +136,33 @@ after each glance (left) and the information of every candidate shift (right). S
 
 #figure(image("figures/sim_beams_gallery.png", width: 100%),
   caption: [Simulated grasps of the beam members (sensors coloured by FSR count). Simulated data.])
+
+= Beyond the paper: every strategy on the beams
+
+#let cmb = csv("results/comparison_beams.csv", row-type: dictionary)
+
+The strategy interface of `hapnb.strategies` runs on the beams too. Hypotheses are the 324 beam-angle pairs
+of the first glance, and actions are the cumulative AoA shifts. The identifiers are the paper's votes above
+τ = 15% (with the carry-over rule above), Xia et al.'s hard elimination on the beams' own K-means
+descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt from the training grasps.
+The policies are the variance rule, EIG, Algorithm 1's IG and random. Every one of the 324 starts is run,
+with glances drawn from a bank of fresh simulated grasps (the same draws for every pair), at the calibrated
+noise and at the planned noise `BEAM_NOISE` (scale 1).
+
+#figure(image("figures/comparison_beams.png", width: 100%), caption: [Every pair at the calibrated and the
+planned noise. Hatched: the beam paper's method. Simulated data.])
+
+#table(columns: 6, align: (left, left, left, right, right, right),
+  [policy], [identifier], [noise], [accuracy], [glances (95% interval)], [gave up],
+  ..cmb.map(r => (r.policy, r.identifier, r.uncertainty, pct(float(r.accuracy)),
+    r2(float(r.mean_grasps)) + " (" + r2(float(r.ci_low)) + "–" + r2(float(r.ci_high)) + ")", r.gave_up)).flatten(),
+)
+
+The beam paper's votes are the fastest when they are right. They are the least accurate at the planned noise,
+where a wrong vote above τ ends a run. The Bayesian identifier with EIG is correct from every start at both
+noise levels, at the cost of more glances. The variance rule is a poor partner for the Bayesian identifier:
+it ignores what has already been observed, and it can return to shifts that no longer separate the
+candidates.
+
+#figure(image("figures/comparison_beams_sweep.png", width: 100%), caption: [Where each strategy breaks as the
+gripper noise grows. Simulated data.])

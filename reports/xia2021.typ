@@ -206,3 +206,57 @@ are left out of the averages, which are therefore lower bounds.]
 #v(1em)
 #text(size: 8pt, fill: gray)[Built by `nox -s reproduce` (the notebooks through papermill, then this
 Typst source). Sections 1–3 use the published Table 1 only; sections 4–6 are simulated.]
+
+= Beyond the paper: every strategy on the same simulated data <comparison>
+
+#let cmp = csv("results/comparison_objects.csv", row-type: dictionary)
+#let cms = json("results/comparison_objects_summary.json")
+#let gaps = csv("results/policy_gap_to_optimum.csv", row-type: dictionary)
+
+One interface (`hapnb.strategies`) runs every policy with every identifier on the same simulated grasps.
+The policies are Algorithm 1's IG, the random baseline, the beam paper's variance rule, and the expected
+information gain (EIG) computed exactly over outcomes. The identifiers are the paper's hard elimination, and
+a Bayesian posterior whose measurement model P(code | object, pose) is learnt, with smoothing, from an
+independent bank of practice grasps under the same conditions. Grasps are seen through a finer K-means
+codebook (K = #cms.codebook_k; the descriptions keep K = #cms.descriptions_k), because the descriptions'
+clusters erase differences such as the bump of object 10. The Bayesian identifier stops at 99% posterior
+and answers "unidentified" only when its budget of 30 grasps runs out. Each pair: #cms.trials_per_object
+trials per object, accuracy at the first attempt (Algorithm 3) and grasps to a correct answer with
+restarts (Algorithm 4; a trial still wrong after 50 attempts counts the grasps it spent, so its mean is
+then a lower bound).
+
+#figure(image("figures/comparison_objects.png", width: 100%), caption: [Every pair without and with ±20°
+orientation error. Hatched: the paper's method. Simulated data.])
+
+#table(columns: 6, align: (left, left, left, right, right, right),
+  [policy], [identifier], [uncertainty], [accuracy], [grasps (95% interval)], [gave up],
+  ..cmp.map(r => (r.policy, r.identifier, r.uncertainty, pct(float(r.accuracy)),
+    r2(float(r.mean_grasps)) + " (" + r2(float(r.ci_low)) + "–" + r2(float(r.ci_high)) + ")", r.gave_up)).flatten(),
+)
+
+*The goals, measured in one run.* With ±20° orientation error the paper's method (IG + elimination)
+reaches #pct(cms.paper_method_accuracy_20) accuracy and needs at least #r2(cms.paper_method_grasps_20) grasps
+to a correct answer. EIG + Bayes reaches #pct(cms.bayes_eig_accuracy_20) (95% interval from
+#pct(cms.bayes_eig_accuracy_20_ci_low)) with #r2(cms.bayes_eig_grasps_20) grasps, that is
+#pct(cms.bayes_eig_grasps_ratio_to_paper) of the paper's. Accuracy ≥ 99%:
+#if cms.goal_accuracy_met [met by the point estimate; the interval's lower end lies below 99%]
+else [not met]. At most half the grasps: #if cms.goal_half_grasps_met [met] else [not met].
+
+#figure(image("figures/comparison_objects_sweep.png", width: 100%), caption: [Where each strategy breaks as
+the orientation error grows. Simulated data.])
+#figure(image("figures/comparison_objects_noise.png", width: 100%), caption: [The same against the pressure
+sensors' noise, without orientation error. Simulated data.])
+
+*The optimum as a reference.* With exact measurements each policy's average is set beside the least any
+adaptive policy can reach (the exhaustive search of section 3):
+
+#table(columns: 4, align: (left, left, right, right),
+  [label table], [policy], [average grasps], [above the optimum],
+  ..gaps.map(r => (r.table, r.policy, r2(float(r.mean_grasps)), pct(float(r.gap)))).flatten(),
+)
+On the published Table 1 the EIG policy (drawn below) and Algorithm 1 both reach the optimum. On random label
+tables neither stays within 2% of it: the benchmark `benchmarks/bench_policies.py` gives the ratios (see the
+closing note of the issue). A greedy one-step policy cannot be optimal in general.
+
+#figure(image("figures/policy_tree.png", width: 100%), caption: [The EIG policy on the published Table 1 as a
+decision tree: the pose grasped at each node, the cluster measured on each branch, the object at each leaf.])

@@ -26,10 +26,12 @@ from hapnb.strategies import (
 
 # Two objects, two poses. Pose 0 tells nothing; at pose 1 object 0 shows cluster 0
 # with probability 0.9, object 1 shows cluster 1 with probability 0.8.
-LIK = np.array([
-    [[1.0, 0.0], [1.0, 0.0]],
-    [[0.9, 0.1], [0.2, 0.8]],
-])
+LIK = np.array(
+    [
+        [[1.0, 0.0], [1.0, 0.0]],
+        [[0.9, 0.1], [0.2, 0.8]],
+    ]
+)
 
 
 def test_two_by_two_posterior_by_hand():
@@ -71,8 +73,15 @@ def test_learned_likelihood_by_hand():
 
 def test_bayes_budget_gives_unidentified():
     lik = np.array([[[0.5, 0.5], [0.5, 0.5]]])  # nothing can be learnt
-    result = run(BayesIdentifier(lik, confidence=0.9), RandomPolicy(), lambda _o, _a: 0, 0,
-                 np.random.default_rng(0), n_actions=1, budget=5)
+    result = run(
+        BayesIdentifier(lik, confidence=0.9),
+        RandomPolicy(),
+        lambda _o, _a: 0,
+        0,
+        np.random.default_rng(0),
+        n_actions=1,
+        budget=5,
+    )
     assert result.grasps == 5
     assert result.answer is None
 
@@ -82,8 +91,15 @@ def test_elimination_with_ig_through_the_interface_equals_algorithm_1(table1):
     measure = exact_measure(labels)
     for obj in range(len(labels)):
         old = identify(labels, obj, measure, ig_policy, np.random.default_rng(0))
-        new = run(EliminationIdentifier(labels), IGPolicy(labels), measure, obj,
-                  np.random.default_rng(0), n_actions=16, budget=16)
+        new = run(
+            EliminationIdentifier(labels),
+            IGPolicy(labels),
+            measure,
+            obj,
+            np.random.default_rng(0),
+            n_actions=16,
+            budget=16,
+        )
         assert new.actions == old.poses
         assert new.answer == old.prediction
 
@@ -92,8 +108,17 @@ def test_random_through_the_interface_equals_algorithm_2(table1):
     labels = table1.to_numpy()
     measure = exact_measure(labels)
     old = [identify(labels, 17, measure, random_policy, np.random.default_rng(3)).poses]
-    new = [run(EliminationIdentifier(labels), RandomPolicy(), measure, 17,
-               np.random.default_rng(3), n_actions=16, budget=16).actions]
+    new = [
+        run(
+            EliminationIdentifier(labels),
+            RandomPolicy(),
+            measure,
+            17,
+            np.random.default_rng(3),
+            n_actions=16,
+            budget=16,
+        ).actions
+    ]
     assert old == new
 
 
@@ -101,13 +126,17 @@ def test_variance_policy_by_hand():
     expected = np.zeros((3, 2, 1))
     expected[:, 1, 0] = [0.0, 1.0, 2.0]  # pose 1 spreads the candidates, pose 0 does not
     ident = EliminationIdentifier(np.zeros((3, 2), dtype=int))
-    assert VariancePolicy(expected).choose(ident, np.array([True, True]),
-                                           np.random.default_rng(0)) == 1
+    assert (
+        VariancePolicy(expected).choose(ident, np.array([True, True]), np.random.default_rng(0))
+        == 1
+    )
 
 
 label_tables = st.integers(2, 9).flatmap(
     lambda n: st.integers(1, 5).flatmap(
-        lambda m: arrays(np.int64, (n, m), elements=st.integers(0, 3))))
+        lambda m: arrays(np.int64, (n, m), elements=st.integers(0, 3))
+    )
+)
 
 
 @settings(max_examples=50, deadline=None)
@@ -129,8 +158,38 @@ def test_policy_tree_matches_the_loop(table1):
     depths = tree.depth_of()
     measure = exact_measure(labels)
     for obj in range(len(labels)):
-        r = run(EliminationIdentifier(labels), EIGPolicy.from_labels(labels), measure, obj,
-                np.random.default_rng(0), n_actions=16, budget=16)
+        r = run(
+            EliminationIdentifier(labels),
+            EIGPolicy.from_labels(labels),
+            measure,
+            obj,
+            np.random.default_rng(0),
+            n_actions=16,
+            budget=16,
+        )
         assert r.grasps == depths[obj]
     assert tree.pose == 0  # Pose 1 first, as for the IG policy
     assert sum(depths.values()) >= optimal_policy(labels).total_grasps  # no policy beats it
+
+
+def test_votes_identifier_carries_candidates_over_the_shift():
+    from hapnb.beam_comparison import VotesIdentifier
+
+    n = 2 * 36  # two beams, AoA index 0..35 each
+    groups = np.arange(n)
+    votes = np.zeros((3, n))
+    votes[0, [0, 2]] = 0.5  # glance 1: beam 0 at AoA index 0 or 2
+    votes[1, [1, 36 + 5]] = 0.5  # after a shift of 1 step: beam 0 @1 (= 0 + 1) or beam 1 @5
+    votes[2, :] = 1.0 / n  # every vote below tau
+    ident = VotesIdentifier(votes, groups, tau=0.15)
+    ident.update(0, 0)
+    assert np.flatnonzero(ident.candidates()).tolist() == [0, 2]
+    assert not ident.finished()
+    ident.update(1, 1)  # hypotheses about the first pose: beam 0 @0, beam 1 @4
+    assert np.flatnonzero(ident.candidates_).tolist() == [0]
+    assert ident.finished()
+    assert ident.answer() == 0
+    ident.reset()
+    ident.update(0, 2)
+    assert ident.finished()
+    assert ident.answer() is None  # all votes below tau: the paper's failure column
