@@ -108,8 +108,10 @@ def main() -> None:
         for n_objects in (100, 1000, 10_000):
             labels = rng.integers(0, 50, size=(n_objects, n_poses))
             belief = np.full(n_objects, 1.0 / n_objects)
-            t_eig = best_time(lambda: expected_information_gain_exact(belief, labels).argmax())
-            t_ig = best_time(lambda: choose_pose_ig(labels))
+            t_eig = best_time(
+                lambda b=belief, t=labels: expected_information_gain_exact(b, t).argmax()
+            )
+            t_ig = best_time(lambda t=labels: choose_pose_ig(t))
             timings[(n_objects, n_poses)] = (t_eig, t_ig)
             print(f"  {n_objects:>8} {n_poses:>6} {t_eig:>10.5f} {t_ig:>12.5f}")
     for n_poses in (16, 100, 1000):
