@@ -33,8 +33,8 @@ from joblib import Parallel, delayed
 from tqdm.auto import tqdm
 
 from .beams import N_AOA, BeamDataset, build_beam_dataset, train_forest, tree_votes
+from .comparison import summarise_trials
 from .descriptions import GraspDescriber
-from .scenario2 import wilson_interval
 from .sim import Noise, simulate_grasps
 from .strategies import (
     BayesIdentifier,
@@ -284,24 +284,9 @@ def evaluate_beam_pair(
                 attempts += 1
             grasps.append(total)
             gave_up += not ok
-    m = n * n_trials
-    lo, hi = wilson_interval(np.array([correct]), np.array([m]))
-    g = np.asarray(grasps, dtype=float)
-    half = 1.96 * g.std(ddof=1) / np.sqrt(g.size)
-    return {
-        "policy": policy,
-        "identifier": identifier,
-        "uncertainty": s.name,
-        "trials": n_trials,
-        "accuracy": correct / m,
-        "acc_ci_low": float(lo[0]),
-        "acc_ci_high": float(hi[0]),
-        "unidentified": unidentified / m,
-        "mean_grasps": float(g.mean()),
-        "ci_low": float(g.mean() - half),
-        "ci_high": float(g.mean() + half),
-        "gave_up": gave_up,
-    }
+    return summarise_trials(
+        policy, identifier, s.name, n_trials, correct, unidentified, n * n_trials, grasps, gave_up
+    )
 
 
 def _beam_task(

@@ -53,6 +53,7 @@ __all__ = [
     "expected_features",
     "gap_to_optimum",
     "object_setting",
+    "summarise_trials",
     "sweep",
 ]
 
@@ -183,22 +184,47 @@ def evaluate_pair(
                 attempts += 1
             grasps.append(total)  # a trial that gave up counts what it spent: a lower bound
             gave_up += not ok
-    n = n_obj * n_trials
+    return summarise_trials(
+        policy,
+        identifier,
+        setting.name,
+        n_trials,
+        correct,
+        unidentified,
+        n_obj * n_trials,
+        grasps,
+        gave_up,
+    )
+
+
+def summarise_trials(
+    policy: str,
+    identifier: str,
+    uncertainty: str,
+    n_trials: int,
+    correct: int,
+    unidentified: int,
+    n: int,
+    grasps: Sequence[float],
+    gave_up: int,
+) -> dict[str, Any]:
+    """One comparison row: accuracy with its Wilson interval, mean grasps with a 95 % interval."""
     lo, hi = wilson_interval(np.array([correct]), np.array([n]))
     g = np.asarray(grasps, dtype=float)
     half = 1.96 * g.std(ddof=1) / np.sqrt(g.size) if g.size > 1 else np.nan
+    mean = float(g.mean()) if g.size else np.nan
     return {
         "policy": policy,
         "identifier": identifier,
-        "uncertainty": setting.name,
+        "uncertainty": uncertainty,
         "trials": n_trials,
         "accuracy": correct / n,
         "acc_ci_low": float(lo[0]),
         "acc_ci_high": float(hi[0]),
         "unidentified": unidentified / n,
-        "mean_grasps": float(g.mean()) if g.size else np.nan,
-        "ci_low": float(g.mean() - half) if g.size else np.nan,
-        "ci_high": float(g.mean() + half) if g.size else np.nan,
+        "mean_grasps": mean,
+        "ci_low": mean - half,
+        "ci_high": mean + half,
         "gave_up": gave_up,
     }
 
