@@ -239,8 +239,7 @@ reaches #pct(cms.paper_method_accuracy_20) accuracy and needs at least #r2(cms.p
 to a correct answer. EIG + Bayes reaches #pct(cms.bayes_eig_accuracy_20) (95% interval from
 #pct(cms.bayes_eig_accuracy_20_ci_low)) with #r2(cms.bayes_eig_grasps_20) grasps, that is
 #pct(cms.bayes_eig_grasps_ratio_to_paper) of the paper's. Accuracy ≥ 99%:
-#if cms.goal_accuracy_met [met by the point estimate; the interval's lower end lies below 99%]
-else [not met]. At most half the grasps: #if cms.goal_half_grasps_met [met] else [not met].
+#if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < 0.99 [ (the interval's lower end lies below 99%)]. At most half the grasps: #if cms.goal_half_grasps_met [met] else [not met].
 
 #figure(image("figures/comparison_objects_sweep.png", width: 100%), caption: [Where each strategy breaks as
 the orientation error grows. Simulated data.])
