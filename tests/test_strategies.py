@@ -193,3 +193,27 @@ def test_votes_identifier_carries_candidates_over_the_shift():
     ident.update(0, 2)
     assert ident.finished()
     assert ident.answer() is None  # all votes below tau: the paper's failure column
+
+
+def test_gap_to_optimum_is_never_negative(table1):
+    from hapnb.comparison import gap_to_optimum
+
+    gaps = gap_to_optimum(table1.to_numpy(), "published")
+    assert (gaps["gap"] >= -1e-12).all()
+    assert set(gaps["policy"]) == {"IG", "EIG", "random (exact expectation)"}
+    by_policy = gaps.set_index("policy")["mean_grasps"]
+    assert by_policy["random (exact expectation)"] > by_policy["IG"]
+
+
+def test_summarised_trials_by_hand():
+    from hapnb.comparison import summarise_trials
+
+    row = summarise_trials(
+        "p", "i", "none", 2, correct=3, unidentified=1, n=4, grasps=[1.0, 2.0, 3.0, 2.0], gave_up=0
+    )
+    assert row["accuracy"] == 0.75
+    assert row["unidentified"] == 0.25
+    assert row["mean_grasps"] == 2.0
+    half = 1.96 * np.std([1, 2, 3, 2], ddof=1) / 2
+    assert row["ci_low"] == pytest.approx(2.0 - half)
+    assert row["acc_ci_low"] < 0.75 < row["acc_ci_high"]
