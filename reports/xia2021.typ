@@ -148,11 +148,12 @@ cluster of each (object, pose) give the descriptions.
   [agreement with the published partition (adjusted Rand index)], [1], [#str(calc.round(st1.adjusted_rand_index, digits: 3))], [],
 )
 
-*What agrees.* The structure of the published table re-emerges from physics alone: one shared cluster for
-every grasp that closes on air (the paper's cluster 3: short objects at their upper heights), four equal
-poses for round objects at a height, two alternating clusters for 180°-symmetric sections (the spray
-bottle, the Oral-B bottles, the Lego assemblies: 47/48 in the paper), and the Lego variants 19–22 differing
-from 18 at exactly the two poses where their extra part faces the fingers. Objects whose within-object pose
+*What agrees.* Much of the published table's structure re-emerges from physics alone (compare Figures 1
+and 7). Every grasp that closes on air falls into one shared cluster, as the paper's cluster 3 does for short
+objects at their upper heights. Round objects mostly read alike at the four angles of a height.
+180°-symmetric bodies (the spray bottle, the Oral-B bottles, the Lego assemblies) tend to alternate between
+two clusters around the angles, as the paper's 47/48 do. Each Lego variant 19–22 differs from 18 at the height
+of its extra part, though split repeats add differences at some other poses. Objects whose within-object pose
 pattern matches the published one exactly: #ids(st1.same_pose_pattern).
 
 *What does not.* The elbow of the simulated inertia curve lies at K = #st1.elbow_k, far below the paper's 53;
