@@ -16,7 +16,19 @@ identification
 references
     Exact references: the random baseline's expected grasps and the
     minimum-expected-grasps adaptive policy.
-plotting, results, paths, pipeline
+schema, grasp_io, descriptions
+    The grasp-table schema, loading a researcher's own measurements, and the
+    estimator that turns raw grasps into object descriptions (section 2.1).
+scenario2, xia2021
+    The paper's tables and figures, and Scenario 2 on simulated readings.
+beams, beam_plots
+    The beam study: forest votes, a threshold and the next best AoA.
+strategies, comparison, beam_comparison, policy_tree
+    One interface for every policy and identifier (Bayesian identification,
+    expected information gain), and the side-by-side comparisons.
+sim
+    The planar grasp simulator that provides raw readings.
+plotting, comparison_plots, results, paths, pipeline
     Figures, atomic result files, project paths, notebook execution.
 """
 
