@@ -121,3 +121,21 @@ def test_beam_results_files(smoke_run):
     assert single["n_pairs"] == 324
     assert single["n_unique_pairs"] == 207
     assert 0 <= single["accuracy_324"] <= 207 / 324 + 1e-9  # symmetric copies cap it
+
+
+def test_reports_compile_from_the_smoke_results(paths, smoke_run, tmp_path):
+    import shutil
+
+    import typst
+
+    from hapnb.pipeline import REPORTS
+
+    root = tmp_path / "project"
+    shutil.copytree(paths.external, root / "data" / "external")
+    shutil.copytree(smoke_run / "results", root / "reports" / "results")
+    shutil.copytree(smoke_run / "figures", root / "reports" / "figures")
+    for name in REPORTS:
+        shutil.copy(paths.reports / name, root / "reports" / name)
+        pdf = root / "reports" / name.replace(".typ", ".pdf")
+        typst.compile(str(root / "reports" / name), output=str(pdf), root=str(root))
+        assert pdf.read_bytes().startswith(b"%PDF")
