@@ -3,7 +3,9 @@
 * :func:`identify` is the loop shared by Algorithm 1 (IG-based) and
   Algorithm 2 (random baseline): choose a pose, grasp, eliminate every
   candidate whose label at that pose differs from the measured cluster, and
-  repeat while more than one candidate remains.
+  repeat while more than one candidate remains. It is
+  :func:`hapnb.strategies.run` with an
+  :class:`~hapnb.strategies.EliminationIdentifier`.
 * :func:`ig_policy` and :func:`random_policy` are the two pose choices.
 * :func:`accuracy_evaluation` (Algorithm 3) and
   :func:`efficiency_evaluation` (Algorithm 4) repeat the loop over trials.
@@ -35,6 +37,7 @@ import numpy.typing as npt
 import pandas as pd
 
 from .information import choose_pose_ig
+from .strategies import EliminationIdentifier, run
 
 __all__ = [
     "IdentificationResult",
@@ -183,22 +186,29 @@ def identify(
     if not 0 <= truth < n_objects:
         raise ValueError(f"truth must be a row index in 0..{n_objects - 1}; got {truth}")
     budget = n_poses if max_grasps is None else min(max_grasps, n_poses)
-    candidates = np.ones(n_objects, dtype=bool)
-    available = np.ones(n_poses, dtype=bool)
-    poses: list[int] = []
-    clusters: list[int] = []
-    while candidates.sum() > 1 and len(poses) < budget:
-        pose = policy(table, candidates, available, rng)
-        if pose is None:
-            break
-        cluster = measure(truth, pose)
-        poses.append(pose)
-        clusters.append(cluster)
-        available[pose] = False
-        candidates &= table[:, pose] == cluster
-    remaining = np.flatnonzero(candidates)
-    prediction = int(remaining[0]) if remaining.size == 1 else None
-    return IdentificationResult(truth, prediction, tuple(poses), tuple(clusters))
+    result = run(
+        EliminationIdentifier(table),
+        _LabelPolicy(policy, table),
+        measure,
+        truth,
+        rng,
+        n_actions=n_poses,
+        budget=budget,
+    )
+    return IdentificationResult(truth, result.answer, result.actions, result.observations)
+
+
+@dataclass(frozen=True)
+class _LabelPolicy:
+    """A ``policy(labels, candidates, available, rng)`` callable as a :mod:`strategies` policy."""
+
+    policy: Policy
+    labels: np.ndarray
+
+    def choose(
+        self, identifier: EliminationIdentifier, available: np.ndarray, rng: np.random.Generator
+    ) -> int | None:
+        return self.policy(self.labels, identifier.candidates(), available, rng)
 
 
 def _object_rows(n_objects: int, objects: Sequence[int] | None) -> list[int]:

@@ -436,6 +436,7 @@ class Run:
     truth: int
     answer: int | None
     actions: tuple[int, ...]
+    observations: tuple[int, ...] = ()
 
     @property
     def grasps(self) -> int:
@@ -483,12 +484,16 @@ def run(
         policy.policy.last = None
     available = np.ones(n_actions, dtype=bool)
     actions: list[int] = []
+    observations: list[int] = []
     while not identifier.finished() and len(actions) < budget:
         action = policy.choose(identifier, available, rng)
         if action is None:
             break
-        identifier.update(action, measure(truth, action))
+        observation = measure(truth, action)
+        identifier.update(action, observation)
         actions.append(action)
+        observations.append(observation)
         if not identifier.allows_repeats:
             available[action] = False
-    return Run(truth, identifier.answer() if identifier.finished() else None, tuple(actions))
+    answer = identifier.answer() if identifier.finished() else None
+    return Run(truth, answer, tuple(actions), tuple(observations))
