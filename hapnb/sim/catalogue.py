@@ -15,6 +15,7 @@ stiffness in kPa) and ``[[objects]]``, each with one section per height.
 
 from __future__ import annotations
 
+import math
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -22,9 +23,26 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from .convex import Piece, convex_pieces, piece_extent
 from .geometry import Section, section_from_spec
 
-__all__ = ["CATALOGUES", "Catalogue", "CatalogueObject", "Pose", "load_catalogue"]
+__all__ = [
+    "CATALOGUES",
+    "MAX_EXTENT_MM",
+    "Catalogue",
+    "CatalogueObject",
+    "Material",
+    "Pose",
+    "load_catalogue",
+]
+
+#: Largest distance of a section's boundary from its centre that a hand can close on, mm.
+MAX_EXTENT_MM = 150.0
+
+#: Where an object stands: free on a table under gravity, or fixed like a truss member.
+MOUNTS = ("table", "fixed")
 
 #: Catalogues shipped with the package, by name.
 CATALOGUES = {
@@ -44,15 +62,31 @@ class Pose:
 
 
 @dataclass(frozen=True)
+class Material:
+    """A material: contact stiffness (kPa), friction coefficient, envelope density (kg/m^3)."""
+
+    name: str
+    stiffness: float
+    friction: float
+    density: float
+
+
+@dataclass(frozen=True)
 class CatalogueObject:
-    """One object: a section and a contact stiffness (kPa) at each height."""
+    """One object: a section, its convex pieces and a material at each height."""
 
     id: Any
     name: str
     sections: tuple[Section, ...]
     section_names: tuple[str, ...]
-    stiffness: tuple[float, ...]
+    pieces: tuple[tuple[Piece, ...], ...]
+    materials: tuple[Material, ...]
     aoa_collected: Any = None
+
+    @property
+    def stiffness(self) -> tuple[float, ...]:
+        """Contact stiffness at each height, kPa."""
+        return tuple(m.stiffness for m in self.materials)
 
 
 @dataclass(frozen=True)
@@ -63,6 +97,8 @@ class Catalogue:
     description: str
     objects: tuple[CatalogueObject, ...]
     poses: tuple[Pose, ...]
+    band: float = 55.0
+    mount: str = "table"
 
     def object(self, object_id: Any) -> CatalogueObject:
         """The object with this id; ``ValueError`` naming it if there is none."""
@@ -107,18 +143,62 @@ def _resolve(spec: Any, shapes: Mapping[str, Any], seen: tuple[str, ...] = ()) -
     return spec
 
 
-def _poses(table: Mapping[str, Any]) -> tuple[Pose, ...]:
-    heights = [float(h) for h in table["heights_mm"]]
-    angles = [float(a) for a in table["angles_deg"]]
-    by_angle = table.get("pose_id") == "angle"
+def _number(value: Any, where: str, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise ValueError(f"{where} must be a finite number; got {value!r}")
+    if value < 0 or (positive and value == 0):
+        raise ValueError(f"{where} must be {'> 0' if positive else '>= 0'}; got {value!r}")
+    return float(value)
+
+
+def _poses(table: Any, where: str) -> tuple[tuple[Pose, ...], float]:
+    if not isinstance(table, Mapping):
+        raise ValueError(f"{where}: missing [poses] table (heights_mm, angles_deg)")
+    for key in ("heights_mm", "angles_deg"):
+        if key not in table:
+            raise ValueError(f"{where}: [poses] has no {key!r}")
+        if not isinstance(table[key], list) or not table[key]:
+            raise ValueError(f"{where}: [poses] {key} must be a non-empty list; got {table[key]!r}")
+    heights = [_number(h, f"{where}: [poses] heights_mm entry") for h in table["heights_mm"]]
+    angles = [float(_number(abs(a), f"{where}: [poses] angles_deg entry")) and float(a)
+              for a in table["angles_deg"]]
+    pose_id = table.get("pose_id", "index")
+    if pose_id not in ("index", "angle"):
+        raise ValueError(f"{where}: [poses] pose_id must be 'index' or 'angle'; got {pose_id!r}")
+    by_angle = pose_id == "angle"
+    if by_angle and len(heights) > 1:
+        raise ValueError(
+            f"{where}: [poses] pose_id = 'angle' names poses by angle alone, so it needs one "
+            f"height; got {len(heights)} heights (ids would collide)"
+        )
+    if len(set(angles)) != len(angles) or len(set(heights)) != len(heights):
+        raise ValueError(f"{where}: [poses] repeats a height or an angle (pose ids would collide)")
+    spacing = min(np.diff(sorted(heights))) if len(heights) > 1 else 55.0
+    band = _number(table.get("band_mm", spacing), f"{where}: [poses] band_mm", positive=True)
     poses = []
     for hi, height in enumerate(heights):
         for ai, angle in enumerate(angles):
             pid = round(angle) if by_angle else hi * len(angles) + ai + 1
             poses.append(Pose(pid, hi, height, angle))
-    return tuple(poses)
+    return tuple(poses), band
 
 
+def _materials(table: Any, where: str) -> dict[str, Material]:
+    out = {}
+    for name, entry in (table or {}).items():
+        field = f"{where}: material {name!r}"
+        if not isinstance(entry, Mapping):
+            raise ValueError(f"{field} must be a table {{stiffness_kpa, friction, density}}")
+        for key in ("stiffness_kpa", "friction", "density"):
+            if key not in entry:
+                raise ValueError(f"{field} has no {key!r}")
+        out[name] = Material(
+            name,
+            _number(entry["stiffness_kpa"], f"{field} stiffness_kpa", positive=True),
+            _number(entry["friction"], f"{field} friction", positive=True),
+            _number(entry["density"], f"{field} density", positive=True),
+        )
+    return out
 def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
     """Load a catalogue by name (see :data:`CATALOGUES`) or from a TOML file.
 
@@ -150,42 +230,73 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
                 f"({sorted(CATALOGUES)}) nor an existing .toml file"
             )
         text = path.read_text()
-    data = tomllib.loads(text)
+    where_file = str(catalogue) if not isinstance(catalogue, str) or catalogue not in CATALOGUES else CATALOGUES[catalogue]
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise ValueError(f"{where_file}: not valid TOML ({err})") from None
     name = data.get("name", str(catalogue))
+    where = f"catalogue {where_file}"
     entries = data.get("objects", [])
     if not entries:
-        raise ValueError(f"catalogue {name!r} is empty: it declares no [[objects]]")
-    poses = _poses(data["poses"])
+        raise ValueError(f"{where}: catalogue {name!r} is empty: it declares no [[objects]]")
+    poses, band = _poses(data.get("poses"), where)
     n_heights = len(data["poses"]["heights_mm"])
+    mount = data.get("scene", {}).get("mount", "table")
+    if mount not in MOUNTS:
+        raise ValueError(f"{where}: [scene] mount must be one of {MOUNTS}; got {mount!r}")
     shapes = data.get("shapes", {})
-    materials = data.get("materials", {})
+    materials = _materials(data.get("materials"), where)
     objects = []
-    for entry in entries:
+    for k, entry in enumerate(entries):
+        if "id" not in entry:
+            raise ValueError(f"{where}: object #{k + 1} ({entry.get('name', 'unnamed')!r}) has no 'id'")
         oid = entry["id"]
+        obj_where = f"{where}, object {oid!r}"
+        if "sections" not in entry or not isinstance(entry["sections"], list):
+            raise ValueError(f"{obj_where}: missing 'sections' (one shape per height)")
         names = list(entry["sections"])
         if len(names) != n_heights:
             raise ValueError(
-                f"object {oid!r} has {len(names)} sections; catalogue {name!r} has "
+                f"{obj_where} has {len(names)} sections; catalogue {name!r} has "
                 f"{n_heights} heights"
             )
         mats = entry.get("section_materials", [entry.get("material")] * n_heights)
         unknown = [m for m in mats if m not in materials]
         if unknown:
             raise ValueError(
-                f"object {oid!r} uses unknown material(s) {unknown}; declared: {sorted(materials)}"
+                f"{obj_where} uses unknown material(s) {unknown}; declared: {sorted(materials)}"
             )
-        sections = tuple(section_from_spec(_resolve(n, shapes)) for n in names)
+        specs = [_resolve(n, shapes) for n in names]
+        pieces = []
+        for h, spec in enumerate(specs):
+            field = f"{obj_where}, section {h + 1} ({names[h] if isinstance(names[h], str) else 'inline'})"
+            if not isinstance(spec, Mapping):
+                raise ValueError(f"{field}: a section is a shape name or a {{shape = ...}} table")
+            found = tuple(convex_pieces(spec, field))
+            extent = piece_extent(list(found))
+            if extent > MAX_EXTENT_MM:
+                raise ValueError(
+                    f"{field}: reaches {extent:.0f} mm from its centre, beyond the scene's "
+                    f"{MAX_EXTENT_MM:.0f} mm"
+                )
+            pieces.append(found)
+        try:
+            sections = tuple(section_from_spec(s) for s in specs)
+        except ValueError as err:
+            raise ValueError(f"{obj_where}: {err}") from None
         objects.append(
             CatalogueObject(
                 id=oid,
                 name=entry.get("name", str(oid)),
                 sections=sections,
                 section_names=tuple(str(n) for n in names),
-                stiffness=tuple(float(materials[m]) for m in mats),
+                pieces=tuple(pieces),
+                materials=tuple(materials[m] for m in mats),
                 aoa_collected=entry.get("aoa_collected"),
             )
         )
     ids = [o.id for o in objects]
     if len(set(map(str, ids))) != len(ids):
-        raise ValueError(f"catalogue {name!r} has repeated object ids: {ids}")
-    return Catalogue(name, data.get("description", ""), tuple(objects), poses)
+        raise ValueError(f"{where}: catalogue {name!r} has repeated object ids: {ids}")
+    return Catalogue(name, data.get("description", ""), tuple(objects), poses, band, mount)

@@ -1,0 +1,386 @@
+"""MuJoCo scenes built in code (``MjSpec``): one object or beam, one hand, a table.
+
+World frame (metres inside MuJoCo; the catalogues and hands are in mm): the
+table top is the plane z = 0; a free object stands on it with its section's
+centre on the z axis; a fixed member is a body without joints whose axis is
+the z axis. Height band k of an object spans ``[heights_mm[k], heights_mm[k]
++ band_mm]`` above the table (for a fixed member, ``band_mm`` centred on
+z = 0), and a grasp at height k closes at the band's middle.
+
+The hand hangs from a mocap body, the *mount*, whose pose is set per grasp:
+a grasp at approach angle theta turns the mount by -theta about the z axis
+through the object's centre, so the hand sees the face of the section that
+points in direction theta of the section's frame (for a free object this is
+the same as turning the object by theta, and it leaves the table alone).
+
+Pieces (:mod:`hapnb.sim.convex`) become geoms: a circle is a cylinder, a
+convex polygon a mesh prism; each is extruded over its height band.
+
+Contact softness. MuJoCo's contact is a soft constraint whose restitution is
+set by ``solref = (timeconst, dampratio)``. The object's stiffness E (kPa, from
+the catalogue) is put in series with the pad rubber's, E_s = 1 / (1 / E +
+1 / E_skin), and mapped to ``timeconst = T_RIGID * sqrt(E_RIGID / E_s)``,
+clipped to [T_RIGID, T_SOFT]: a spring's period grows as the inverse square
+root of its stiffness, so softer pairs let the fingers sink further for the
+same torque. ``T_RIGID`` is twice the time step (MuJoCo's lower bound for a
+stable constraint) and belongs to the skin on a rigid body. The object's geoms
+get a higher ``priority`` than the fingers', so their ``solref``, ``solimp``
+and friction govern every contact they are part of. The report sets the
+measured force over indentation of each material beside its stiffness.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from .catalogue import Catalogue, CatalogueObject
+from .convex import Circle
+from .hands import Hand
+
+__all__ = [
+    "DT",
+    "E_RIGID",
+    "T_RIGID",
+    "T_SOFT",
+    "Scene",
+    "band_of",
+    "grasp_height",
+    "build_scene",
+    "contact_solref",
+]
+
+#: Simulation time step, s.
+DT = 0.004
+#: Contact time constant of the pad on a rigid body (2 x DT), s.
+T_RIGID = 2 * DT
+#: Stiffness (kPa) above which a pair counts as rigid (the skin's own, as for the ReFlex).
+E_RIGID = 1000.0
+#: Longest contact time constant (the softest pair), s.
+T_SOFT = 0.05
+#: solimp of every contact: impedance 0.95 -> 0.99 over 0.5 mm.
+SOLIMP = (0.95, 0.99, 0.0005, 0.5, 2.0)
+
+_MM = 1e-3
+# Collision bits (contype, conaffinity): the hand touches objects and the table, never itself;
+# objects touch both.
+_OBJECT_BITS = (1, 7)
+_HAND_BITS = (2, 5)
+_TABLE_BITS = (4, 3)
+
+
+def contact_solref(stiffness_kpa: float, skin_kpa: float) -> tuple[float, float]:
+    """``(timeconst, dampratio)`` of the contact between a pad and a material.
+
+    Examples
+    --------
+    >>> contact_solref(1e9, 1000.0)[0] == T_RIGID
+    True
+    >>> contact_solref(300.0, 1000.0)[0] > contact_solref(3000.0, 1000.0)[0]
+    True
+    """
+    series = 1.0 / (1.0 / stiffness_kpa + 1.0 / skin_kpa)
+    t = T_RIGID * math.sqrt(E_RIGID / series) if series < E_RIGID else T_RIGID
+    t = min(max(t, T_RIGID), T_SOFT)
+    return (t, 1.0)
+
+
+def grasp_height(catalogue: Catalogue, height_index: int, hand: Hand) -> float:
+    """Height of the hand's centre line for a grasp at a height band, mm.
+
+    The middle of the band, raised where needed so that the lowest finger clears
+    the table by 2 mm.
+    """
+    z0, z1 = band_of(catalogue, height_index)
+    middle = (z0 + z1) / 2
+    if catalogue.mount != "table":
+        return middle
+    lowest = min(f.base[2] for f in hand.fingers) - hand.width / 2
+    return max(middle, 2.0 - lowest)
+
+
+def band_of(catalogue: Catalogue, height_index: int) -> tuple[float, float]:
+    """The (bottom, top) of a height band, mm in the world frame."""
+    if catalogue.mount == "fixed":
+        return (-catalogue.band / 2, catalogue.band / 2)
+    h = sorted({p.height for p in catalogue.poses})[height_index]
+    return (h, h + catalogue.band)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A compiled scene and the indices the simulation reads.
+
+    Attributes
+    ----------
+    model : mujoco.MjModel
+        The compiled model.
+    hand : Hand
+        Its hand.
+    object_body : int
+        Body id of the object (or member).
+    free : bool
+        Whether the object has a free joint (stands on the table).
+    pad_sensor_adr : ndarray of int
+        ``sensordata`` address of each pad's touch sensor, in :attr:`Hand.tactile_columns` order.
+    pad_area : float
+        One pad's area, m^2.
+    proximal_qpos, tendon_ids, actuator_ids : ndarray of int
+        Per finger: the first joint's qpos address, its tendon, its servo.
+    joint_qpos : list of ndarray
+        Per finger: the qpos addresses of all its joints.
+    hand_geoms, object_geoms : ndarray of int
+        Geom ids of the hand and of the object.
+    pad_sites : ndarray of int
+        Site id of each pad's sensor, in pad order.
+    """
+
+    model: mujoco.MjModel
+    hand: Hand
+    object_body: int
+    free: bool
+    pad_sensor_adr: np.ndarray
+    pad_area: float
+    proximal_qpos: np.ndarray
+    tendon_ids: np.ndarray
+    actuator_ids: np.ndarray
+    joint_qpos: tuple[np.ndarray, ...]
+    hand_geoms: np.ndarray
+    object_geoms: np.ndarray
+    pad_sites: np.ndarray
+    mocap_id: int
+
+
+def _prism(spec: mujoco.MjSpec, name: str, vertices: np.ndarray, z0: float, z1: float) -> str:
+    v = np.asarray(vertices, dtype=float) * _MM
+    top = np.column_stack([v, np.full(len(v), z1 * _MM)])
+    bottom = np.column_stack([v, np.full(len(v), z0 * _MM)])
+    mesh = spec.add_mesh(name=name)
+    mesh.uservert = np.concatenate([bottom, top]).ravel().tolist()
+    return name
+
+
+def _add_object(
+    spec: mujoco.MjSpec, catalogue: Catalogue, obj: CatalogueObject, hand: Hand
+) -> mujoco.MjsBody:
+    free = catalogue.mount == "table"
+    body = spec.worldbody.add_body(name="object")
+    if free:
+        body.add_freejoint(name="object_free")
+    n = 0
+    for k, pieces in enumerate(obj.pieces):
+        z0, z1 = band_of(catalogue, k)
+        mat = obj.materials[k]
+        solref = contact_solref(mat.stiffness, hand.skin_stiffness)
+        for piece in pieces:
+            geom_kw = {
+                "name": f"object_g{n}",
+                "density": mat.density,
+                "friction": [mat.friction, 0.005, 0.0001],
+                "solref": list(solref),
+                "solimp": list(SOLIMP),
+                "priority": 1,
+                "contype": _OBJECT_BITS[0],
+                "conaffinity": _OBJECT_BITS[1],
+                "rgba": [0.55, 0.6, 0.7, 1.0],
+            }
+            if isinstance(piece, Circle):
+                body.add_geom(
+                    type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                    size=[piece.r * _MM, (z1 - z0) / 2 * _MM, 0],
+                    pos=[piece.centre[0] * _MM, piece.centre[1] * _MM, (z0 + z1) / 2 * _MM],
+                    **geom_kw,
+                )
+            else:
+                mesh = _prism(spec, f"object_m{n}", piece.vertices, z0, z1)
+                body.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh, **geom_kw)
+            n += 1
+    if n == 0:  # nothing at any height: an invisible speck keeps the body valid
+        body.add_geom(name="object_g0", size=[0.001, 0, 0], contype=0, conaffinity=0, mass=0.01)
+    return body
+
+
+def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
+    mount = spec.worldbody.add_body(name="mount", mocap=True)
+    spec.default.geom.contype = _HAND_BITS[0]
+    spec.default.geom.conaffinity = _HAND_BITS[1]
+    half_w = hand.width / 2 * _MM
+    # The palm: its face at u = 0.
+    mount.add_geom(
+        name="palm",
+        type=mujoco.mjtGeom.mjGEOM_BOX,
+        size=[0.006, 0.07, 0.045],
+        pos=[-0.006, 0, 0],
+        rgba=[0.25, 0.25, 0.28, 1],
+    )
+    for f in hand.fingers:
+        parent = mount
+        pos = [f.base[0] * _MM, f.base[1] * _MM, f.base[2] * _MM]
+        tendon = spec.add_tendon(name=f"{f.name}_tendon")
+        # Gear friction of the drive: it holds a stopped finger against back-driving.
+        tendon.frictionloss = 0.5 * hand.torque_limit
+        for j, link in enumerate(f.links):
+            body = parent.add_body(name=f"{f.name}_l{j}", pos=pos)
+            body.add_joint(
+                name=f"{f.name}_j{j}",
+                type=mujoco.mjtJoint.mjJNT_HINGE,
+                axis=[0, 0, -f.side],
+                range=[math.radians(link.range_deg[0]), math.radians(link.range_deg[1])],
+                limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                stiffness=link.stiffness,
+                damping=hand.damping,
+                armature=1e-5,
+            )
+            length = link.length * _MM
+            half_t = hand.thickness / 2 * _MM
+            pad_t = hand.pad_thickness * _MM
+            # The link: a rigid core with the pad rubber on its inner face, one box.
+            body.add_geom(
+                name=f"{f.name}_l{j}_core",
+                type=mujoco.mjtGeom.mjGEOM_BOX,
+                size=[length / 2, half_t + pad_t / 2, half_w],
+                pos=[length / 2, -f.side * pad_t / 2, 0],
+                mass=hand.link_mass,
+                rgba=[0.3, 0.3, 0.35, 1],
+            )
+            face = -f.side * (half_t + pad_t)
+            for i, centre in enumerate(link.sensors):
+                # A sensor reads the contacts whose point lies in its site: the pad's
+                # footprint on the inner face, reaching 2 mm either side of the surface.
+                body.add_site(
+                    name=f"{f.name}_l{j}_site{i}",
+                    type=mujoco.mjtGeom.mjGEOM_BOX,
+                    size=[hand.pad_length / 2 * _MM, 0.002, half_w * 1.05],
+                    pos=[centre * _MM, face, 0],
+                )
+            if j == len(f.links) - 1:  # a rounded tip
+                body.add_geom(
+                    name=f"{f.name}_tip",
+                    type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                    size=[half_t, half_w, 0],
+                    pos=[length, 0, 0],
+                    mass=0.001,
+                    rgba=[0.3, 0.3, 0.35, 1],
+                )
+            tendon.wrap_joint(f"{f.name}_j{j}", 1.0)
+            parent, pos = body, [length, 0, 0]
+        act = spec.add_actuator(
+            name=f"{f.name}_servo",
+            target=f"{f.name}_tendon",
+            trntype=mujoco.mjtTrn.mjTRN_TENDON,
+        )
+        act.set_to_position(kp=hand.servo_gain)
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = [-hand.torque_limit, hand.torque_limit]
+        for j, link in enumerate(f.links):
+            for i in range(len(link.sensors)):
+                spec.add_sensor(
+                    name=f"{f.name}_l{j}_touch{i}",
+                    type=mujoco.mjtSensor.mjSENS_TOUCH,
+                    objtype=mujoco.mjtObj.mjOBJ_SITE,
+                    objname=f"{f.name}_l{j}_site{i}",
+                )
+
+
+_SCENES: dict[tuple, Scene] = {}
+
+
+def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
+    spec = mujoco.MjSpec()
+    spec.modelname = f"hapnb_{catalogue.name}_{obj.id}_{hand.name}"
+    spec.compiler.degree = False
+    spec.option.timestep = DT
+    spec.option.gravity = [0, 0, -9.81]
+    spec.option.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL
+    spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_MULTICCD
+    spec.option.noslip_iterations = 0
+    if catalogue.mount == "table":
+        spec.worldbody.add_geom(
+            name="table",
+            type=mujoco.mjtGeom.mjGEOM_PLANE,
+            size=[0.5, 0.5, 0.01],
+            friction=[0.5, 0.005, 0.0001],
+            contype=_TABLE_BITS[0],
+            conaffinity=_TABLE_BITS[1],
+            rgba=[0.8, 0.8, 0.75, 1],
+        )
+    _add_object(spec, catalogue, obj, hand)
+    _add_hand(spec, hand)
+    model = spec.compile()
+    sensor_adr = np.array(
+        [
+            model.sensor_adr[model.sensor(f"{f.name}_l{j}_touch{i}").id]
+            for f in hand.fingers
+            for j, link in enumerate(f.links)
+            for i in range(len(link.sensors))
+        ]
+    )
+    pad_sites = np.array(
+        [
+            model.site(f"{f.name}_l{j}_site{i}").id
+            for f in hand.fingers
+            for j, link in enumerate(f.links)
+            for i in range(len(link.sensors))
+        ]
+    )
+    body = model.body("object").id
+    geom_body = model.geom_bodyid
+    object_geoms = np.flatnonzero(geom_body == body)
+    hand_bodies = {model.body("mount").id} | {
+        model.body(f"{f.name}_l{j}").id for f in hand.fingers for j in range(len(f.links))
+    }
+    hand_geoms = np.flatnonzero(np.isin(geom_body, list(hand_bodies)))
+    return Scene(
+        model=model,
+        hand=hand,
+        object_body=body,
+        free=catalogue.mount == "table",
+        pad_sensor_adr=sensor_adr,
+        pad_area=hand.pad_length * hand.width * _MM**2,
+        proximal_qpos=np.array([model.jnt_qposadr[model.joint(f"{f.name}_j0").id] for f in hand.fingers]),
+        tendon_ids=np.array([model.tendon(f"{f.name}_tendon").id for f in hand.fingers]),
+        actuator_ids=np.array([model.actuator(f"{f.name}_servo").id for f in hand.fingers]),
+        joint_qpos=tuple(
+            np.array([model.jnt_qposadr[model.joint(f"{f.name}_j{j}").id] for j in range(len(f.links))])
+            for f in hand.fingers
+        ),
+        hand_geoms=hand_geoms,
+        object_geoms=object_geoms,
+        pad_sites=pad_sites,
+        mocap_id=int(model.body_mocapid[model.body("mount").id]),
+    )
+
+
+def build_scene(catalogue: Catalogue, object_id: object, hand: Hand) -> Scene:
+    """Compile (and cache) the scene of one object and one hand.
+
+    Parameters
+    ----------
+    catalogue : Catalogue
+        A loaded catalogue.
+    object_id : object
+        The object's id.
+    hand : Hand
+        The hand.
+
+    Returns
+    -------
+    Scene
+    """
+    obj = catalogue.object(object_id)
+    key = (
+        catalogue.mount,
+        catalogue.band,
+        tuple(sorted({p.height for p in catalogue.poses})),
+        tuple(s.spec for s in obj.sections),
+        obj.materials,
+        hand,
+    )
+    if key not in _SCENES:
+        if len(_SCENES) > 128:
+            _SCENES.clear()
+        _SCENES[key] = _build(catalogue, obj, hand)
+    return _SCENES[key]
