@@ -224,7 +224,7 @@ def soft_gripper() -> Hand:
         pad_length=7.0,
         pad_thickness=2.5,
         open_angle=15.0,
-        torque_limit=0.5,
+        torque_limit=0.2,
         servo_gain=4.0,
         damping=0.02,
         close_time=0.25,

@@ -110,6 +110,9 @@ class SettledGrasp:
         Deepest interpenetration of hand and object, mm (0 without contact).
     object_shift_mm, object_yaw_deg : ndarray of shape (n,)
         How far the object moved on the table, and how much it turned.
+    standoff_mm : ndarray of shape (n,)
+        How far the hand stood back from its set distance so that the open
+        fingers cleared the object (0 for most grasps).
     stops : ndarray of shape (n, n_fingers) of str
         What stopped each finger (:data:`STOPS`).
     contacts : list of ndarray
@@ -126,12 +129,57 @@ class SettledGrasp:
     penetration_mm: np.ndarray
     object_shift_mm: np.ndarray
     object_yaw_deg: np.ndarray
+    standoff_mm: np.ndarray
     stops: np.ndarray
     contacts: list[np.ndarray]
 
 
 def _yaw_quat(yaw: np.ndarray) -> np.ndarray:
     return np.column_stack([np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)])
+
+
+def _mount(yaw: float, u: float, v: float, height: float) -> tuple[np.ndarray, np.ndarray]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    pos = np.array([c * u - s * v, s * u + c * v, height]) * _MM
+    return pos, _yaw_quat(np.array([yaw]))[0]
+
+
+def _standoff(
+    scene: Scene,
+    data: mujoco.MjData,
+    state0: np.ndarray,
+    yaw: np.ndarray,
+    heights: np.ndarray,
+    offset_mm: np.ndarray,
+    step_mm: float = 4.0,
+    max_steps: int = 20,
+) -> np.ndarray:
+    """How far (mm) each grasp's open hand must stand back so that it clears the object."""
+    model = scene.model
+    objects = scene.object_geoms
+    out = np.zeros(len(yaw))
+    for i in range(len(yaw)):
+        for k in range(max_steps + 1):
+            mujoco.mj_setState(model, data, state0, _STATE)
+            pos, quat = _mount(
+                float(yaw[i]),
+                -scene.hand.object_distance - k * step_mm - offset_mm[i, 0],
+                -offset_mm[i, 1],
+                float(heights[i]),
+            )
+            data.mocap_pos[scene.mocap_id] = pos
+            data.mocap_quat[scene.mocap_id] = quat
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            geoms = np.array([(c.geom1, c.geom2) for c in data.contact[: data.ncon]]).reshape(-1, 2)
+            obj = np.isin(geoms, objects)
+            hand = np.isin(geoms, scene.hand_geoms)
+            if not ((obj[:, 0] & hand[:, 1]) | (obj[:, 1] & hand[:, 0])).any():
+                out[i] = k * step_mm
+                break
+        else:
+            out[i] = max_steps * step_mm
+    return out
 
 
 def _n_threads() -> int:
@@ -188,10 +236,12 @@ def settle_grasps(
     state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
     mujoco.mj_getState(model, data, state0, _STATE)
 
-    # The mount, per grasp: turned by -theta about the object's axis.
+    # The mount, per grasp: turned by -theta about the object's axis, and backed
+    # off in 4 mm steps where the open hand would overlap the object.
     yaw = -np.radians(angle_deg)
     heights = np.array([grasp_height(catalogue, int(k), hand) for k in height_index])
-    u = -hand.object_distance - offset_mm[:, 0]
+    standoff = _standoff(scene, data, state0, yaw, heights, offset_mm)
+    u = -hand.object_distance - standoff - offset_mm[:, 0]
     v = -offset_mm[:, 1]
     c, s = np.cos(yaw), np.sin(yaw)
     mocap_pos = np.column_stack([c * u - s * v, s * u + c * v, heights]) * _MM
@@ -221,6 +271,7 @@ def settle_grasps(
     stops = np.empty((n, len(hand.fingers)), dtype=object)
     contacts: list[np.ndarray] = []
     object_geoms = set(scene.object_geoms.tolist())
+    table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
     hand_geom_finger = {}
     for k, f in enumerate(hand.fingers):
         for j in range(len(f.links)):
@@ -240,6 +291,9 @@ def settle_grasps(
         deepest = 0.0
         for con in data.contact[: data.ncon]:
             g1, g2 = int(con.geom1), int(con.geom2)
+            for a, b in ((g1, g2), (g2, g1)):
+                if a in table and b in hand_geom_finger:
+                    touching[hand_geom_finger[b]] = True
             if (g1 in object_geoms and g2 in hand_geoms) or (g2 in object_geoms and g1 in hand_geoms):
                 deepest = max(deepest, -float(con.dist))
                 pts.append(np.asarray(con.pos) / _MM)
@@ -282,6 +336,7 @@ def settle_grasps(
         penetration_mm=penetration,
         object_shift_mm=shift,
         object_yaw_deg=yaw_change,
+        standoff_mm=standoff,
         stops=stops,
         contacts=contacts,
     )
@@ -382,6 +437,7 @@ def simulate_grasps(
         "object_shift_mm": np.empty(n),
         "object_yaw_deg": np.empty(n),
         "penetration_mm": np.empty(n),
+        "standoff_mm": np.empty(n),
     }
     stops = np.empty((n, n_f), dtype=object)
     obj_index = np.array([chosen_objects.index(o) for o, _, _ in rows])
@@ -396,6 +452,7 @@ def simulate_grasps(
         diag["object_shift_mm"][sel] = settled.object_shift_mm
         diag["object_yaw_deg"][sel] = settled.object_yaw_deg
         diag["penetration_mm"][sel] = settled.penetration_mm
+        diag["standoff_mm"][sel] = settled.standoff_mm
         stops[sel] = settled.stops
 
     tactile_noise = rng.standard_normal(force.shape) * noise.sensor_noise
