@@ -20,7 +20,7 @@ heights_mm = [0.0]
 angles_deg = {ANGLES}
 pose_id = "angle"
 [materials]
-hard = 1.0e6
+hard = {{ stiffness_kpa = 1.0e6, friction = 0.5, density = 500.0 }}
 [shapes]
 circle = {{ shape = "circle", r = 27 }}
 [[objects]]
@@ -232,7 +232,7 @@ def test_unknown_shape_is_named(tmp_path):
     path = tmp_path / "bad.toml"
     path.write_text(
         'name = "bad"\n[poses]\nheights_mm = [0.0]\nangles_deg = [0.0]\n'
-        '[materials]\nm = 1.0\n[[objects]]\nid = 1\nmaterial = "m"\n'
+        '[materials]\nm = { stiffness_kpa = 1.0, friction = 0.5, density = 100.0 }\n[[objects]]\nid = 1\nmaterial = "m"\n'
         'sections = [{ shape = "hexagon" }]\n'
     )
     with pytest.raises(ValueError, match="unknown shape 'hexagon'"):

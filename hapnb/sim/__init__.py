@@ -1,17 +1,13 @@
-"""A MuJoCo grasp simulator: readings from scenes built in code, contact physics and sensor models.
+"""A planar grasp simulator: readings from geometry, contact and sensor models.
 
 Neither paper's raw sensor data is public, so every experiment that needs raw
 measurements takes them from here, and every figure made from them says so.
 
-* :mod:`~hapnb.sim.geometry`: cross-sections as signed distance functions (symmetry, drawing);
-* :mod:`~hapnb.sim.convex`: cross-sections as unions of convex pieces (collision geometry);
-* :mod:`~hapnb.sim.catalogue`: the object and beam catalogues (TOML data), validated;
-* :mod:`~hapnb.sim.hands`: the ReFlex-TakkTile-like hand and the soft gripper, as parameters;
-* :mod:`~hapnb.sim.scene`: MuJoCo scenes built with ``MjSpec``;
-* :mod:`~hapnb.sim.sensors`: TakkTile and FSR models;
-* :mod:`~hapnb.sim.simulate`: :func:`simulate_grasps`, the batch call (``mujoco.rollout``);
-* :mod:`~hapnb.sim.cache`: simulated datasets cached on disk by a hash of their inputs;
-* :mod:`~hapnb.sim.drawing`: matplotlib views of settled grasps.
+* :mod:`~hapnb.sim.geometry`: cross-sections as signed distance functions;
+* :mod:`~hapnb.sim.catalogue`: the object and beam catalogues (TOML data);
+* :mod:`~hapnb.sim.hands`: the ReFlex-TakkTile-like hand, the soft gripper,
+  and the closing routine they share;
+* :mod:`~hapnb.sim.simulate`: :func:`simulate_grasps`, the batch call.
 """
 
 from __future__ import annotations

@@ -160,8 +160,10 @@ def _poses(table: Any, where: str) -> tuple[tuple[Pose, ...], float]:
         if not isinstance(table[key], list) or not table[key]:
             raise ValueError(f"{where}: [poses] {key} must be a non-empty list; got {table[key]!r}")
     heights = [_number(h, f"{where}: [poses] heights_mm entry") for h in table["heights_mm"]]
-    angles = [float(_number(abs(a), f"{where}: [poses] angles_deg entry")) and float(a)
-              for a in table["angles_deg"]]
+    angles = [
+        float(_number(abs(a), f"{where}: [poses] angles_deg entry")) and float(a)
+        for a in table["angles_deg"]
+    ]
     pose_id = table.get("pose_id", "index")
     if pose_id not in ("index", "angle"):
         raise ValueError(f"{where}: [poses] pose_id must be 'index' or 'angle'; got {pose_id!r}")
@@ -199,6 +201,8 @@ def _materials(table: Any, where: str) -> dict[str, Material]:
             _number(entry["density"], f"{field} density", positive=True),
         )
     return out
+
+
 def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
     """Load a catalogue by name (see :data:`CATALOGUES`) or from a TOML file.
 
@@ -230,7 +234,11 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
                 f"({sorted(CATALOGUES)}) nor an existing .toml file"
             )
         text = path.read_text()
-    where_file = str(catalogue) if not isinstance(catalogue, str) or catalogue not in CATALOGUES else CATALOGUES[catalogue]
+    where_file = (
+        str(catalogue)
+        if not isinstance(catalogue, str) or catalogue not in CATALOGUES
+        else CATALOGUES[catalogue]
+    )
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
@@ -250,7 +258,9 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
     objects = []
     for k, entry in enumerate(entries):
         if "id" not in entry:
-            raise ValueError(f"{where}: object #{k + 1} ({entry.get('name', 'unnamed')!r}) has no 'id'")
+            raise ValueError(
+                f"{where}: object #{k + 1} ({entry.get('name', 'unnamed')!r}) has no 'id'"
+            )
         oid = entry["id"]
         obj_where = f"{where}, object {oid!r}"
         if "sections" not in entry or not isinstance(entry["sections"], list):
@@ -258,8 +268,7 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
         names = list(entry["sections"])
         if len(names) != n_heights:
             raise ValueError(
-                f"{obj_where} has {len(names)} sections; catalogue {name!r} has "
-                f"{n_heights} heights"
+                f"{obj_where} has {len(names)} sections; catalogue {name!r} has {n_heights} heights"
             )
         mats = entry.get("section_materials", [entry.get("material")] * n_heights)
         unknown = [m for m in mats if m not in materials]

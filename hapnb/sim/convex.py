@@ -83,7 +83,9 @@ def _rounded_rect(w: float, h: float, r: float) -> np.ndarray:
 
 def _circle_polygon(c: Circle) -> ConvexPolygon:
     a = np.linspace(0.0, 2 * np.pi, _CIRCLE_STEPS, endpoint=False)
-    return ConvexPolygon(np.column_stack([c.centre[0] + c.r * np.cos(a), c.centre[1] + c.r * np.sin(a)]))
+    return ConvexPolygon(
+        np.column_stack([c.centre[0] + c.r * np.cos(a), c.centre[1] + c.r * np.sin(a)])
+    )
 
 
 def _clip(poly: np.ndarray, a: np.ndarray, b: np.ndarray, keep_left: bool) -> np.ndarray:
@@ -167,7 +169,7 @@ def _polygon(vertices: Any, where: str) -> list[ConvexPolygon]:
     rounded = [tuple(p) for p in np.round(v, 9)]
     if len(set(rounded)) != len(rounded):
         repeated = sorted({p for p in rounded if rounded.count(p) > 1})
-        raise ValueError(f"{where}: polygon repeats vertex {list(repeated[0])}")
+        raise ValueError(f"{where}: polygon repeats vertex {[float(x) for x in repeated[0]]}")
     area = _area(v)
     if abs(area) < _MIN_AREA:
         raise ValueError(f"{where}: polygon has zero area")
@@ -253,9 +255,13 @@ def convex_pieces(spec: Mapping[str, Any], where: str = "section") -> list[Piece
 def _positive(spec: Mapping[str, Any], key: str, where: str) -> float:
     value = spec.get(key)
     if isinstance(value, bool) or not isinstance(value, int | float) or not np.isfinite(value):
-        raise ValueError(f"{where}: {spec.get('shape')} dimension {key!r} must be a number; got {value!r}")
+        raise ValueError(
+            f"{where}: {spec.get('shape')} dimension {key!r} must be a number; got {value!r}"
+        )
     if value <= 0:
-        raise ValueError(f"{where}: {spec.get('shape')} dimension {key!r} must be > 0; got {value!r}")
+        raise ValueError(
+            f"{where}: {spec.get('shape')} dimension {key!r} must be > 0; got {value!r}"
+        )
     return float(value)
 
 

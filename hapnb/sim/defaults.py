@@ -1,33 +1,26 @@
-"""Simulator settings that the papers do not give, set once here with their sources.
+"""Simulator settings that the papers do not give, set once here with their reasons.
 
 Nothing here is tuned to make a result look like a paper's: each value is a
 plausible order of magnitude for the hardware, chosen before any experiment
 was run, and every experiment imports it from here.
 
-Sensors
--------
-* ``TAKKTILE_MODEL``: TakkTile sensors are MEMS barometers cast in rubber
-  (Tenzer, Jentoft and Howe, IEEE Robotics & Automation Magazine 21(3), 2014):
-  linear to about 4 N over the pad, resolution about 0.01 N. Over the
-  simulated pad (9 x 20 mm) 4 N is 22 kPa and 0.01 N is 0.06 kPa; we read
-  pressures up to a saturation of 25 kPa in steps of 0.05 kPa.
-* ``FSR_MODEL``: Interlink FSR 400 series data sheet: turn-on force about 0.2 N,
-  a force-resistance curve that flattens towards 10 N (half scale near 2 N on a
-  voltage divider into a 10-bit ADC), part-to-part repeatability +/- 6 %
-  (one standard deviation taken as 6 %). ``FSR_GAIN_SEED`` fixes the gains of
-  the one simulated gripper.
-
-Noise
------
 * ``DATASET_NOISE``: the noise of the repeats that build the dataset
-  (Xia et al. 2021, section 3.2: 10 repeats per pose). TakkTile barometers
-  drift by a few tenths of a kPa between grasps and the cast rubber adds
-  hysteresis: 0.5 kPa. The ReFlex encoders resolve about 0.1 degree; the
-  proximal encoder reads the joint through a flexure, so 0.3 degree. Between
-  repeats the object is put back by hand: about 1 degree of rotation and
-  0.5 mm of position.
+  (Xia et al. 2021, section 3.2: 10 repeats per pose). TakkTile barometric
+  sensors resolve about 1 kPa and drift by a few kPa between grasps: 3 kPa.
+  The ReFlex encoders resolve about 0.1 degree; the proximal encoder reads the
+  joint through a flexure, so 0.3 degree. Between repeats the object is put
+  back by hand: about 1 degree of rotation and 0.5 mm of position.
 * ``SCENARIO2_NOISE``: the same, plus the paper's Scenario 2 uncertainty,
   an orientation error of up to +/- 20 degrees (section 3.3).
+* ``TAKKTILE_MODEL`` (MuJoCo engine, :mod:`hapnb.sim.physics`): TakkTile sensors are MEMS
+  barometers cast in rubber (Tenzer, Jentoft and Howe, IEEE Robotics & Automation
+  Magazine 21(3), 2014): linear to about 4 N over the pad, resolution about 0.01 N.
+  Over the simulated pad (9 x 20 mm) 4 N is 22 kPa and 0.01 N 0.06 kPa: we read up to
+  a saturation of 25 kPa in steps of 0.05 kPa.
+* ``FSR_MODEL`` (MuJoCo engine): Interlink FSR 400 series data sheet: turn-on force
+  about 0.2 N, a force-resistance curve that flattens towards 10 N (half scale near 2 N
+  on a voltage divider into a 10-bit ADC), part-to-part repeatability +/- 6 % (taken as
+  one standard deviation). ``FSR_GAIN_SEED`` fixes the gains of the one simulated gripper.
 * ``BEAM_NOISE``: the soft gripper's FSRs on a 10-bit ADC: about 8 counts of
   noise; the gripper is re-placed on the angle tool between grasps (0.5
   degree, 0.5 mm).
@@ -35,7 +28,7 @@ Noise
 
 from __future__ import annotations
 
-from .sensors import FSR, TakkTile
+from .physics.sensors import FSR, TakkTile
 from .simulate import Noise
 
 __all__ = [
@@ -48,11 +41,10 @@ __all__ = [
 ]
 
 TAKKTILE_MODEL = TakkTile(range_kpa=25.0, resolution_kpa=0.05)
-
 FSR_MODEL = FSR(turn_on_n=0.2, half_scale_n=2.0, full_scale=1023, gain_spread=0.06)
 FSR_GAIN_SEED = 2024
 
-DATASET_NOISE = Noise(sensor_noise=0.5, encoder_noise=0.3, jitter_angle=1.0, jitter_position=0.5)
+DATASET_NOISE = Noise(sensor_noise=3.0, encoder_noise=0.3, jitter_angle=1.0, jitter_position=0.5)
 
 SCENARIO2_NOISE = Noise(
     orientation_error=20.0,

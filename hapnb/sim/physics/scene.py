@@ -37,8 +37,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .catalogue import Catalogue, CatalogueObject
-from .convex import Circle
+from ..catalogue import Catalogue, CatalogueObject
+from ..convex import Circle
 from .hands import Hand
 
 __all__ = [
@@ -48,9 +48,9 @@ __all__ = [
     "T_SOFT",
     "Scene",
     "band_of",
-    "grasp_height",
     "build_scene",
     "contact_solref",
+    "grasp_height",
 ]
 
 #: Simulation time step, s.
@@ -340,11 +340,15 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         free=catalogue.mount == "table",
         pad_sensor_adr=sensor_adr,
         pad_area=hand.pad_length * hand.width * _MM**2,
-        proximal_qpos=np.array([model.jnt_qposadr[model.joint(f"{f.name}_j0").id] for f in hand.fingers]),
+        proximal_qpos=np.array(
+            [model.jnt_qposadr[model.joint(f"{f.name}_j0").id] for f in hand.fingers]
+        ),
         tendon_ids=np.array([model.tendon(f"{f.name}_tendon").id for f in hand.fingers]),
         actuator_ids=np.array([model.actuator(f"{f.name}_servo").id for f in hand.fingers]),
         joint_qpos=tuple(
-            np.array([model.jnt_qposadr[model.joint(f"{f.name}_j{j}").id] for j in range(len(f.links))])
+            np.array(
+                [model.jnt_qposadr[model.joint(f"{f.name}_j{j}").id] for j in range(len(f.links))]
+            )
             for f in hand.fingers
         ),
         hand_geoms=hand_geoms,

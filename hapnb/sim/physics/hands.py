@@ -1,0 +1,257 @@
+"""The two hands as parameter sets: links, joints, actuation, sensor pads.
+
+A hand is described here and built into a MuJoCo model by :mod:`hapnb.sim.scene`.
+
+The hand frame (mm): ``u`` points from the palm towards the object (the fingers'
+open direction), ``v`` is the closing axis, ``z`` is vertical. The hand is
+mounted with its fingers horizontal, so every finger closes in a horizontal
+plane at its own height ``z``. The object's centre sits at ``u =
+object_distance``, ``v = 0``.
+
+Each finger is a chain of rigid links on hinges about the vertical axis. The
+first hinge is driven through a tendon whose length is the sum of all the
+finger's joint angles (one spool); the others are flexures, i.e. spring joints.
+A position servo on the tendon is commanded from the open pose to the closed
+pose along a ramp; its force is limited to ``torque_limit``. Before contact
+the servo follows the ramp with little tension, so the flexures stay nearly
+straight; once a link is blocked the tension rises, the flexures bend and the
+next links wrap, until the tension reaches the limit and the finger stops
+(the ReFlex's torque threshold), or a joint reaches its limit.
+
+Each link carries sensor pads on its inner face, one per sensor: thin boxes of
+rubber whose contact force a MuJoCo ``touch`` sensor reads. The sensor models
+that turn force into a reading are in :mod:`hapnb.sim.sensors`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["HANDS", "Finger", "Hand", "Link", "get_hand", "reflex_takktile", "soft_gripper"]
+
+
+@dataclass(frozen=True)
+class Link:
+    """One rigid link of a finger.
+
+    Attributes
+    ----------
+    length : float
+        From its joint to the next joint (or the tip), mm.
+    sensors : tuple of float
+        Centres of its sensor pads along the link, mm from its joint.
+    stiffness : float
+        Stiffness of the joint at the link's base, N m / rad (0 for the driven joint).
+    range_deg : (float, float)
+        Joint range, degrees from straight (negative opens outwards).
+    tag : str
+        ``"proximal"`` or ``"distal"``: names its sensor columns.
+    """
+
+    length: float
+    sensors: tuple[float, ...]
+    stiffness: float
+    range_deg: tuple[float, float]
+    tag: str
+
+
+@dataclass(frozen=True)
+class Finger:
+    """One finger: its base on the palm, closing side and links.
+
+    Attributes
+    ----------
+    name : str
+        Prefix of its sensor columns (``f1``, ``f2``, ...).
+    base : (float, float, float)
+        First joint in the hand frame (u, v, z), mm.
+    side : int
+        +1 for a finger at positive ``v`` (it closes towards -v), -1 opposite.
+    links : tuple of Link
+        Proximal first.
+    """
+
+    name: str
+    base: tuple[float, float, float]
+    side: int
+    links: tuple[Link, ...]
+
+
+@dataclass(frozen=True)
+class Hand:
+    """A hand's parameters (lengths in mm, forces in N, torques in N m, times in s).
+
+    Attributes
+    ----------
+    name : str
+        Registry name.
+    fingers : tuple of Finger
+        The fingers.
+    object_distance : float
+        Distance of the object's centre (or the beam's axis) from the palm, mm.
+    width : float
+        Finger width (vertical), mm.
+    thickness : float
+        Link core thickness along the closing axis, mm.
+    pad_length, pad_thickness : float
+        Sensor pad size along the link and its depth, mm.
+    open_angle : float
+        Outward splay of the first joint before closing, degrees.
+    torque_limit : float
+        Tendon force limit of each finger's servo, N m (per radian of spool).
+    servo_gain : float
+        Position gain of the tendon servo, N m / rad.
+    damping : float
+        Joint damping, N m s / rad.
+    close_time, settle_time : float
+        Duration of the closing ramp and of the hold after it, s.
+    link_mass : float
+        Mass of one link, kg.
+    skin_stiffness : float
+        Pad rubber stiffness, kPa; in series with the object's (see
+        :func:`hapnb.sim.scene.contact_solref`).
+    sensor_kind : {"takktile", "fsr"}
+        The sensor model of :mod:`hapnb.sim.sensors`.
+    encoders : bool
+        Whether the hand reports joint angles (proximal and spool encoders).
+    """
+
+    name: str
+    fingers: tuple[Finger, ...]
+    object_distance: float
+    width: float
+    thickness: float
+    pad_length: float
+    pad_thickness: float
+    open_angle: float
+    torque_limit: float
+    servo_gain: float
+    damping: float
+    close_time: float
+    settle_time: float
+    link_mass: float
+    skin_stiffness: float
+    sensor_kind: str
+    encoders: bool
+
+    @property
+    def sensor_columns(self) -> list[str]:
+        """Column names of every reading, finger by finger."""
+        cols: list[str] = []
+        tag = "p" if self.sensor_kind == "takktile" else "s"
+        for f in self.fingers:
+            if self.encoders:
+                cols += [f"{f.name}_proximal_angle", f"{f.name}_spool_angle"]
+            count: dict[str, int] = {}
+            for link in f.links:
+                first = count.get(link.tag, 0)
+                cols += [
+                    f"{f.name}_{link.tag}_{tag}{first + i + 1}" for i in range(len(link.sensors))
+                ]
+                count[link.tag] = first + len(link.sensors)
+        return cols
+
+    @property
+    def tactile_columns(self) -> list[str]:
+        """The tactile columns only (no encoders), in pad order."""
+        return [c for c in self.sensor_columns if not c.endswith("_angle")]
+
+    @property
+    def n_pads(self) -> int:
+        """Number of sensor pads over all fingers."""
+        return sum(len(link.sensors) for f in self.fingers for link in f.links)
+
+
+def reflex_takktile() -> Hand:
+    """A ReFlex-TakkTile-like hand: three under-actuated fingers, 9 pressure sensors each.
+
+    Placement follows the ReFlex's own URDF (``reflex_visualizer/urdf`` of
+    RightHandRobotics' ``reflex-ros-pkg``): the proximal joints of fingers 1 and 2
+    sit side by side, 52 mm apart across the palm (here: vertically, at z = +26
+    and -26 mm, since the hand is mounted with its fingers horizontal), and 90 mm
+    across the closing axis from the thumb's (finger 3, at z = 0); the proximal
+    link is 76 mm from joint to flexure. The distal link (48 mm with its rounded
+    tip), the 20 mm finger width and the 12 mm core thickness are of the ReFlex's
+    size, measured from its published drawings only roughly. Each finger: 5 pads
+    on the proximal link, 4 on the distal one; a proximal encoder and a spool
+    encoder (the tendon's length, i.e. the sum of both joint angles).
+    """
+    prox = Link(76.0, (14.0, 26.0, 38.0, 50.0, 62.0), 0.0, (-30.0, 120.0), "proximal")
+    dist = Link(48.0, (8.0, 18.0, 28.0, 38.0), 0.1, (-10.0, 100.0), "distal")
+    return Hand(
+        name="reflex-takktile",
+        fingers=(
+            Finger("f1", (18.0, 45.0, 26.0), +1, (prox, dist)),
+            Finger("f2", (18.0, 45.0, -26.0), +1, (prox, dist)),
+            Finger("f3", (18.0, -45.0, 0.0), -1, (prox, dist)),
+        ),
+        object_distance=62.0,
+        width=20.0,
+        thickness=12.0,
+        pad_length=9.0,
+        pad_thickness=2.0,
+        open_angle=25.0,
+        torque_limit=0.12,
+        servo_gain=3.0,
+        damping=0.002,
+        close_time=0.25,
+        settle_time=0.08,
+        link_mass=0.03,
+        skin_stiffness=1000.0,
+        sensor_kind="takktile",
+        encoders=True,
+    )
+
+
+def soft_gripper() -> Hand:
+    """A soft two-finger gripper with FSRs: 6 on each proximal, 3 on each distal phalanx.
+
+    Each finger is a chain of three short polyurethane links (two for the
+    proximal phalanx, three FSRs each, and one distal), joined by stiff
+    flexures, driven by one cable. It approaches the fixed beam perpendicularly
+    at each AoA and closes to a power grasp.
+    """
+    p1 = Link(30.0, (6.0, 15.0, 24.0), 0.0, (-20.0, 90.0), "proximal")
+    p2 = Link(30.0, (6.0, 15.0, 24.0), 0.6, (-5.0, 60.0), "proximal")
+    d = Link(30.0, (7.0, 16.0, 25.0), 0.6, (-5.0, 70.0), "distal")
+    return Hand(
+        name="soft-gripper",
+        fingers=(
+            Finger("f1", (10.0, 44.0, 0.0), +1, (p1, p2, d)),
+            Finger("f2", (10.0, -44.0, 0.0), -1, (p1, p2, d)),
+        ),
+        object_distance=52.0,
+        width=24.0,
+        thickness=12.0,
+        pad_length=7.0,
+        pad_thickness=2.5,
+        open_angle=15.0,
+        torque_limit=0.2,
+        servo_gain=4.0,
+        damping=0.02,
+        close_time=0.25,
+        settle_time=0.08,
+        link_mass=0.02,
+        skin_stiffness=600.0,
+        sensor_kind="fsr",
+        encoders=False,
+    )
+
+
+#: Hands by name.
+HANDS = {"reflex-takktile": reflex_takktile, "soft-gripper": soft_gripper}
+
+
+def get_hand(hand: str | Hand) -> Hand:
+    """Return a :class:`Hand` given itself or its registry name.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name, listing the known ones.
+    """
+    if isinstance(hand, Hand):
+        return hand
+    if not isinstance(hand, str) or hand not in HANDS:
+        raise ValueError(f"unknown hand {hand!r}; known hands: {sorted(HANDS)}")
+    return HANDS[hand]()

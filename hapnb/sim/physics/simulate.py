@@ -1,0 +1,457 @@
+"""Simulate batches of grasps in MuJoCo: (catalogue, hand, poses, repeats, noise, seed) -> table.
+
+Every grasp is one MuJoCo rollout of the scene of :mod:`hapnb.sim.scene`: the
+hand's mount is placed for the pose (height, approach angle, this grasp's
+orientation error, offset and jitter), the tendon servos are ramped from the
+open to the closed pose, and the state after the hold is read. All grasps of
+one object run in one call of :func:`mujoco.rollout.rollout`, on threads.
+
+The output follows :mod:`hapnb.schema`: one row per grasp, columns ``object``,
+``pose``, ``height``, ``angle``, ``trial`` and one column per sensor of the
+hand (:attr:`hapnb.sim.hands.Hand.sensor_columns`); encoders in degrees,
+TakkTile pressures in kPa, FSR readings in integer 10-bit counts.
+
+All uncertainty is explicit in :class:`hapnb.sim.Noise` (the same fields as the
+planar engine's; the orientation error turns the object about its vertical axis
+relative to the hand), and all randomness comes from
+one seeded generator, drawn in a fixed order, so a seed gives the same table
+twice; with every noise level at zero no random number changes the result.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import mujoco
+import numpy as np
+import pandas as pd
+from mujoco import rollout
+from tqdm.auto import tqdm
+
+from ..catalogue import Catalogue, load_catalogue
+from ..simulate import Noise
+from .hands import Hand, get_hand
+from .scene import DT, Scene, build_scene, grasp_height
+
+__all__ = ["STOPS", "SettledGrasp", "settle_grasps", "simulate_grasps"]
+
+#: What stopped a finger: its servo at the torque limit while touching, a joint limit, or neither.
+STOPS = ("torque", "joint_limit", "stall")
+
+_CONTROL = (
+    mujoco.mjtState.mjSTATE_CTRL
+    | mujoco.mjtState.mjSTATE_MOCAP_POS
+    | mujoco.mjtState.mjSTATE_MOCAP_QUAT
+)
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_MM = 1e-3
+
+
+@dataclass(frozen=True)
+class SettledGrasp:
+    """The settled MuJoCo state of grasps of one object, and what it says.
+
+    Attributes
+    ----------
+    scene : Scene
+        The scene they ran in.
+    qpos : ndarray of shape (n, nq)
+        Final joint positions.
+    mocap_pos, mocap_quat : ndarray of shape (n, 3), (n, 4)
+        The mount's pose in each grasp.
+    pad_force : ndarray of shape (n, n_pads)
+        Normal force on each pad, N.
+    proximal, spool : ndarray of shape (n, n_fingers)
+        First-joint angle and tendon length (sum of the joint angles), degrees.
+    penetration_mm : ndarray of shape (n,)
+        Deepest interpenetration of hand and object, mm (0 without contact).
+    object_shift_mm, object_yaw_deg : ndarray of shape (n,)
+        How far the object moved on the table, and how much it turned.
+    standoff_mm : ndarray of shape (n,)
+        How far the hand stood back from its set distance so that the open
+        fingers cleared the object (0 for most grasps).
+    stops : ndarray of shape (n, n_fingers) of str
+        What stopped each finger (:data:`STOPS`).
+    contacts : list of ndarray
+        Per grasp, the world positions (mm) of hand-object contacts.
+    """
+
+    scene: Scene
+    qpos: np.ndarray
+    mocap_pos: np.ndarray
+    mocap_quat: np.ndarray
+    pad_force: np.ndarray
+    proximal: np.ndarray
+    spool: np.ndarray
+    penetration_mm: np.ndarray
+    object_shift_mm: np.ndarray
+    object_yaw_deg: np.ndarray
+    standoff_mm: np.ndarray
+    stops: np.ndarray
+    contacts: list[np.ndarray]
+
+
+def _yaw_quat(yaw: np.ndarray) -> np.ndarray:
+    return np.column_stack(
+        [np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)]
+    )
+
+
+def _mount(yaw: float, u: float, v: float, height: float) -> tuple[np.ndarray, np.ndarray]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    pos = np.array([c * u - s * v, s * u + c * v, height]) * _MM
+    return pos, _yaw_quat(np.array([yaw]))[0]
+
+
+def _standoff(
+    scene: Scene,
+    data: mujoco.MjData,
+    state0: np.ndarray,
+    yaw: np.ndarray,
+    heights: np.ndarray,
+    offset_mm: np.ndarray,
+    step_mm: float = 4.0,
+    max_steps: int = 20,
+) -> np.ndarray:
+    """How far (mm) each grasp's open hand must stand back so that it clears the object."""
+    model = scene.model
+    objects = scene.object_geoms
+    out = np.zeros(len(yaw))
+    for i in range(len(yaw)):
+        for k in range(max_steps + 1):
+            mujoco.mj_setState(model, data, state0, _STATE)
+            pos, quat = _mount(
+                float(yaw[i]),
+                -scene.hand.object_distance - k * step_mm - offset_mm[i, 0],
+                -offset_mm[i, 1],
+                float(heights[i]),
+            )
+            data.mocap_pos[scene.mocap_id] = pos
+            data.mocap_quat[scene.mocap_id] = quat
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            geoms = np.array([(c.geom1, c.geom2) for c in data.contact[: data.ncon]]).reshape(-1, 2)
+            obj = np.isin(geoms, objects)
+            hand = np.isin(geoms, scene.hand_geoms)
+            if not ((obj[:, 0] & hand[:, 1]) | (obj[:, 1] & hand[:, 0])).any():
+                out[i] = k * step_mm
+                break
+        else:
+            out[i] = max_steps * step_mm
+    return out
+
+
+def _n_threads() -> int:
+    return max(1, min(os.cpu_count() or 1, 8))
+
+
+def settle_grasps(
+    catalogue: Catalogue,
+    hand: Hand,
+    object_id: Any,
+    height_index: np.ndarray,
+    angle_deg: np.ndarray,
+    offset_mm: np.ndarray,
+    *,
+    n_threads: int | None = None,
+) -> SettledGrasp:
+    """Run grasps of one object and read their settled states.
+
+    Parameters
+    ----------
+    catalogue : Catalogue
+        A loaded catalogue.
+    hand : Hand
+        The hand.
+    object_id : object
+        The object.
+    height_index : ndarray of int, shape (n,)
+        Height band of each grasp.
+    angle_deg : ndarray, shape (n,)
+        Approach angle of each grasp, with any error added, degrees.
+    offset_mm : ndarray, shape (n, 2)
+        Offset of the object's centre in the hand's (u, v) axes, mm.
+    n_threads : int, optional
+        Threads for the rollout; all cores (at most 8) by default.
+
+    Returns
+    -------
+    SettledGrasp
+    """
+    scene = build_scene(catalogue, object_id, hand)
+    model = scene.model
+    n = len(angle_deg)
+    threads = n_threads or _n_threads()
+    datas = [mujoco.MjData(model) for _ in range(min(threads, max(n, 1)))]
+    data = datas[0]
+
+    # Initial state: the object at rest on the table, fingers splayed open.
+    mujoco.mj_resetData(model, data)
+    open_ = math.radians(hand.open_angle)
+    for adr in scene.proximal_qpos:
+        data.qpos[adr] = -open_
+    if scene.free:
+        data.qpos[2] = 0.0005  # 0.5 mm above the table: it settles in the first steps
+    state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
+    mujoco.mj_getState(model, data, state0, _STATE)
+
+    # The mount, per grasp: turned by -theta about the object's axis, and backed
+    # off in 4 mm steps where the open hand would overlap the object.
+    yaw = -np.radians(angle_deg)
+    heights = np.array([grasp_height(catalogue, int(k), hand) for k in height_index])
+    standoff = _standoff(scene, data, state0, yaw, heights, offset_mm)
+    u = -hand.object_distance - standoff - offset_mm[:, 0]
+    v = -offset_mm[:, 1]
+    c, s = np.cos(yaw), np.sin(yaw)
+    mocap_pos = np.column_stack([c * u - s * v, s * u + c * v, heights]) * _MM
+    mocap_quat = _yaw_quat(yaw)
+
+    n_step = round((hand.close_time + hand.settle_time) / DT)
+    t = np.minimum(np.arange(1, n_step + 1) * DT / hand.close_time, 1.0)
+    closed = np.array(
+        [sum(math.radians(link.range_deg[1]) for link in f.links) for f in hand.fingers]
+    )
+    ctrl = -open_ + t[:, None] * (closed + open_)[None, :]  # (n_step, n_fingers)
+    n_u = model.nu
+    control = np.empty((n, n_step, n_u + 7))
+    control[:, :, :n_u] = ctrl[None]
+    control[:, :, n_u : n_u + 3] = mocap_pos[:, None, :]
+    control[:, :, n_u + 3 :] = mocap_quat[:, None, :]
+
+    state, sensordata = rollout.rollout(
+        model, datas, state0[None], control, control_spec=_CONTROL, nstep=n_step
+    )
+    final = state[:, -1, :]
+    pad_force = sensordata[:, -1, scene.pad_sensor_adr]
+
+    nq = model.nq
+    qpos = final[:, 1 : 1 + nq]
+    penetration = np.zeros(n)
+    stops = np.empty((n, len(hand.fingers)), dtype=object)
+    contacts: list[np.ndarray] = []
+    object_geoms = set(scene.object_geoms.tolist())
+    table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
+    hand_geom_finger = {}
+    for k, f in enumerate(hand.fingers):
+        for j in range(len(f.links)):
+            body = model.body(f"{f.name}_l{j}").id
+            for g in np.flatnonzero(model.geom_bodyid == body):
+                hand_geom_finger[int(g)] = k
+    hand_geoms = set(scene.hand_geoms.tolist())
+    act_force = np.empty((n, len(hand.fingers)))
+    for i in range(n):
+        mujoco.mj_setState(model, data, final[i], _STATE)
+        data.mocap_pos[scene.mocap_id] = mocap_pos[i]
+        data.mocap_quat[scene.mocap_id] = mocap_quat[i]
+        data.ctrl[:] = ctrl[-1]
+        mujoco.mj_forward(model, data)
+        touching = np.zeros(len(hand.fingers), dtype=bool)
+        pts = []
+        deepest = 0.0
+        for con in data.contact[: data.ncon]:
+            g1, g2 = int(con.geom1), int(con.geom2)
+            for a, b in ((g1, g2), (g2, g1)):
+                if a in table and b in hand_geom_finger:
+                    touching[hand_geom_finger[b]] = True
+            if (g1 in object_geoms and g2 in hand_geoms) or (
+                g2 in object_geoms and g1 in hand_geoms
+            ):
+                deepest = max(deepest, -float(con.dist))
+                pts.append(np.asarray(con.pos) / _MM)
+                finger = hand_geom_finger.get(g1 if g2 in object_geoms else g2)
+                if finger is not None:
+                    touching[finger] = True
+        penetration[i] = deepest / _MM
+        contacts.append(np.array(pts).reshape(-1, 3))
+        act_force[i] = data.actuator_force[scene.actuator_ids]
+        for k, f in enumerate(hand.fingers):
+            at_limit = any(
+                data.qpos[adr]
+                >= model.jnt_range[model.joint(f"{f.name}_j{j}").id][1] - math.radians(1.0)
+                for j, adr in enumerate(scene.joint_qpos[k])
+            )
+            if touching[k] and act_force[i, k] >= 0.95 * hand.torque_limit:
+                stops[i, k] = "torque"
+            elif at_limit:
+                stops[i, k] = "joint_limit"
+            else:
+                stops[i, k] = "stall"
+
+    proximal = np.degrees(qpos[:, scene.proximal_qpos])
+    spool = np.degrees(np.stack([qpos[:, adr].sum(axis=1) for adr in scene.joint_qpos], axis=1))
+    if scene.free:
+        shift = np.hypot(qpos[:, 0], qpos[:, 1]) / _MM
+        w, z = qpos[:, 3], qpos[:, 6]
+        yaw_change = np.degrees(2 * np.arctan2(z, w))
+        yaw_change = (yaw_change + 180.0) % 360.0 - 180.0
+    else:
+        shift = np.zeros(n)
+        yaw_change = np.zeros(n)
+    return SettledGrasp(
+        scene=scene,
+        qpos=qpos,
+        mocap_pos=mocap_pos,
+        mocap_quat=mocap_quat,
+        pad_force=pad_force,
+        proximal=proximal,
+        spool=spool,
+        penetration_mm=penetration,
+        object_shift_mm=shift,
+        object_yaw_deg=yaw_change,
+        standoff_mm=standoff,
+        stops=stops,
+        contacts=contacts,
+    )
+
+
+def simulate_grasps(
+    catalogue: str | Catalogue,
+    hand: str | Hand,
+    *,
+    poses: Sequence[Any] | None = None,
+    objects: Sequence[Any] | None = None,
+    repeats: int = 1,
+    noise: Noise | None = None,
+    seed: int | np.random.Generator | None = 0,
+    with_diagnostics: bool = False,
+    n_threads: int | None = None,
+    progress: bool = False,
+) -> pd.DataFrame | tuple[pd.DataFrame, pd.DataFrame]:
+    """Simulate every (object, pose, repeat) grasp of a batch in MuJoCo.
+
+    Parameters
+    ----------
+    catalogue : str or Catalogue
+        ``"xia2021-objects"``, ``"beams-table1"``, a TOML path or a loaded catalogue.
+    hand : str or Hand
+        ``"reflex-takktile"``, ``"soft-gripper"`` or a :class:`Hand`.
+    poses : sequence, optional
+        Pose ids (``1..16`` for the objects, AoAs in degrees for the beams); all by default.
+    objects : sequence, optional
+        Object ids; all by default.
+    repeats : int, default=1
+        Grasps per (object, pose), numbered by ``trial``.
+    noise : Noise, optional
+        Uncertainty; none by default.
+    seed : int or numpy.random.Generator, default=0
+        Source of all randomness.
+    with_diagnostics : bool, default=False
+        Also return the physical diagnostics of each grasp, row by row: the
+        object's settled displacement (``object_shift_mm``) and yaw change
+        (``object_yaw_deg``), the deepest penetration (``penetration_mm``) and
+        what stopped each finger (``<finger>_stop``, one of :data:`STOPS`).
+    n_threads : int, optional
+        Threads for the rollouts; all cores (at most 8) by default.
+    progress : bool, default=False
+        Show a progress bar over objects.
+
+    Returns
+    -------
+    DataFrame, or (DataFrame, DataFrame) with ``with_diagnostics``
+        One row per grasp (see :mod:`hapnb.schema`), ordered by object, pose, trial.
+
+    Raises
+    ------
+    ValueError
+        For an unknown catalogue, hand, object or pose, a negative noise level or
+        ``repeats`` below 1.
+
+    Examples
+    --------
+    >>> frame = simulate_grasps("xia2021-objects", "reflex-takktile", objects=[11], poses=[1])
+    >>> frame[["object", "pose", "trial"]].to_numpy().tolist()
+    [[11, 1, 0]]
+    """
+    from ..defaults import FSR_GAIN_SEED, FSR_MODEL, TAKKTILE_MODEL  # noqa: PLC0415 (a cycle)
+
+    cat = load_catalogue(catalogue)
+    the_hand = get_hand(hand)
+    noise = Noise() if noise is None else noise
+    if not isinstance(noise, Noise):
+        raise TypeError(f"noise must be a hapnb.sim.Noise; got {type(noise).__name__}")
+    if isinstance(repeats, bool) or not isinstance(repeats, int | np.integer) or repeats < 1:
+        raise ValueError(f"repeats must be a whole number >= 1; got {repeats!r}")
+    if seed is not None and not isinstance(seed, np.random.Generator | int | np.integer):
+        raise TypeError(f"seed must be an int or a numpy Generator; got {type(seed).__name__}")
+    if isinstance(seed, int | np.integer) and seed < 0:
+        raise ValueError(f"seed must be >= 0; got {seed!r}")
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    chosen_objects = [cat.object(o) for o in (cat.object_ids if objects is None else objects)]
+    chosen_poses = [cat.pose(p) for p in ([p.id for p in cat.poses] if poses is None else poses)]
+    if not chosen_objects or not chosen_poses:
+        raise ValueError("nothing to simulate: the object or pose list is empty")
+
+    rows = [(o, p, t) for o in chosen_objects for p in chosen_poses for t in range(int(repeats))]
+    n = len(rows)
+    # Randomness, in a fixed order, whatever the levels are.
+    orient = rng.uniform(-1.0, 1.0, n) * noise.orientation_error
+    offset = rng.uniform(-1.0, 1.0, (n, 2)) * noise.position_offset
+    jit_a = rng.standard_normal(n) * noise.jitter_angle
+    jit_p = rng.standard_normal((n, 2)) * noise.jitter_position
+    angle = np.array([p.angle for _, p, _ in rows]) + orient + jit_a
+    shift = offset + jit_p
+    height_index = np.array([p.height_index for _, p, _ in rows])
+
+    n_f = len(the_hand.fingers)
+    force = np.empty((n, the_hand.n_pads))
+    encoders = np.empty((n, n_f, 2))
+    diag: dict[str, np.ndarray] = {
+        "object_shift_mm": np.empty(n),
+        "object_yaw_deg": np.empty(n),
+        "penetration_mm": np.empty(n),
+        "standoff_mm": np.empty(n),
+    }
+    stops = np.empty((n, n_f), dtype=object)
+    obj_index = np.array([chosen_objects.index(o) for o, _, _ in rows])
+    for k, obj in enumerate(tqdm(chosen_objects, desc="grasps by object", disable=not progress)):
+        sel = np.flatnonzero(obj_index == k)
+        settled = settle_grasps(
+            cat, the_hand, obj.id, height_index[sel], angle[sel], shift[sel], n_threads=n_threads
+        )
+        force[sel] = settled.pad_force
+        encoders[sel, :, 0] = settled.proximal
+        encoders[sel, :, 1] = settled.spool
+        diag["object_shift_mm"][sel] = settled.object_shift_mm
+        diag["object_yaw_deg"][sel] = settled.object_yaw_deg
+        diag["penetration_mm"][sel] = settled.penetration_mm
+        diag["standoff_mm"][sel] = settled.standoff_mm
+        stops[sel] = settled.stops
+
+    tactile_noise = rng.standard_normal(force.shape) * noise.sensor_noise
+    encoder_noise = rng.standard_normal(encoders.shape) * noise.encoder_noise
+    area = the_hand.pad_length * the_hand.width * _MM**2
+    if the_hand.sensor_kind == "takktile":
+        tactile = TAKKTILE_MODEL.read(force, area, tactile_noise)
+    else:
+        gains = FSR_MODEL.gains(the_hand.n_pads, FSR_GAIN_SEED)
+        tactile = FSR_MODEL.read(force, gains[None, :], tactile_noise)
+    encoders = np.round((encoders + encoder_noise) / 0.1) * 0.1
+
+    columns: dict[str, Any] = {
+        "object": [o.id for o, _, _ in rows],
+        "pose": [p.id for _, p, _ in rows],
+        "height": [p.height for _, p, _ in rows],
+        "angle": [p.angle for _, p, _ in rows],
+        "trial": [t for _, _, t in rows],
+    }
+    col = 0
+    tag = "p" if the_hand.sensor_kind == "takktile" else "s"
+    for k, f in enumerate(the_hand.fingers):
+        if the_hand.encoders:
+            columns[f"{f.name}_proximal_angle"] = encoders[:, k, 0]
+            columns[f"{f.name}_spool_angle"] = encoders[:, k, 1]
+        for link_index, link in enumerate(f.links):
+            first = sum(len(lk.sensors) for lk in f.links[:link_index] if lk.tag == link.tag)
+            for i in range(len(link.sensors)):
+                columns[f"{f.name}_{link.tag}_{tag}{first + i + 1}"] = tactile[:, col]
+                col += 1
+    frame = pd.DataFrame(columns)
+    if not with_diagnostics:
+        return frame
+    for k, f in enumerate(the_hand.fingers):
+        diag[f"{f.name}_stop"] = stops[:, k]
+    return frame, pd.DataFrame(diag, index=frame.index)

@@ -1,0 +1,413 @@
+"""The MuJoCo simulator's physics invariants, symmetry, determinism, sensors, and its errors.
+
+Each physics test prints the figure it checks (``pytest -s`` shows them)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hapnb.schema import sensor_columns_of, validate_grasp_frame
+from hapnb.sim import Noise, load_catalogue
+from hapnb.sim.physics import simulate_grasps
+
+ANGLES = [float(a) for a in range(0, 360, 10)]
+
+
+def _shapes_catalogue(tmp_path):
+    text = f"""
+name = "test-shapes"
+[poses]
+heights_mm = [0.0]
+angles_deg = {ANGLES}
+pose_id = "angle"
+[materials]
+hard = {{ stiffness_kpa = 1.0e6, friction = 0.5, density = 500.0 }}
+[shapes]
+circle = {{ shape = "circle", r = 27 }}
+[[objects]]
+id = "circle"
+material = "hard"
+sections = ["circle"]
+"""
+    path = tmp_path / "shapes.toml"
+    path.write_text(text)
+    return path
+
+
+def _tactile(frame):
+    return frame[[c for c in sensor_columns_of(frame) if "angle" not in c]].to_numpy()
+
+
+def _by_angle(frame):
+    return {round(a) % 360: row for a, row in zip(frame["angle"], _tactile(frame), strict=True)}
+
+
+def _same(a, b, scale):
+    return np.max(np.abs(a - b)) <= 0.02 * scale + 1e-9
+
+
+_KNOWN = pytest.mark.xfail(
+    strict=True,
+    reason="known gap of the MuJoCo engine (issue 9): one contact point per geom pair, so a "
+    "reading depends on which touch site that point falls in",
+)
+
+
+RIGID_KPA = 2.0e4  # materials at least this stiff count as rigid (glass ... metal, Lego, steel)
+
+
+@pytest.fixture(scope="module")
+def xia():
+    return simulate_grasps("xia2021-objects", "reflex-takktile", with_diagnostics=True)
+
+
+@pytest.fixture(scope="module")
+def beams_diag():
+    return simulate_grasps("beams-table1", "soft-gripper", with_diagnostics=True)
+
+
+@pytest.fixture(scope="module")
+def beams(beams_diag):
+    return beams_diag[0]
+
+
+def _rigid_rows(frame, catalogue):
+    cat = load_catalogue(catalogue)
+    return np.array(
+        [
+            cat.object(o).materials[cat.pose(p).height_index].stiffness >= RIGID_KPA
+            for o, p in zip(frame["object"], frame["pose"], strict=True)
+        ]
+    )
+
+
+def test_rigid_material_is_not_penetrated_beyond_1_mm(xia, beams_diag):
+    depths = []
+    for (frame, diag), catalogue in ((xia, "xia2021-objects"), (beams_diag, "beams-table1")):
+        rigid = _rigid_rows(frame, catalogue)
+        depths.append(diag["penetration_mm"].to_numpy()[rigid])
+    worst = max(float(d.max()) for d in depths)
+    print(f"deepest penetration into rigid material: {worst:.3f} mm")
+    assert worst <= 1.0
+
+
+def test_soft_material_lets_the_fingers_sink_further():
+    # Same shapes, different stiffness: the tennis ball (300 kPa) against the silicone
+    # ball (5000). The sports bottles (300 against 5000 kPa) are printed, not asserted:
+    # their mesh prisms' contact depth does not follow the stiffness (see the report).
+    frame, diag = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        objects=[11, 12, 16, 17],
+        poses=[1, 2, 3, 4],
+        with_diagnostics=True,
+    )
+    depth = diag.assign(object=frame["object"]).groupby("object")["penetration_mm"].mean()
+    print(f"mean indentation (mm): {depth.round(3).to_dict()}")
+    assert depth[11] > 3 * depth[12]
+
+
+def test_fingers_stop_on_contact_or_at_a_joint_limit(xia, beams_diag):
+    stops = pd.concat(
+        [d.filter(like="_stop").melt()["value"] for _, d in (xia, beams_diag)], ignore_index=True
+    )
+    shares = stops.value_counts(normalize=True)
+    print(f"finger stops: {stops.value_counts().to_dict()}")
+    assert set(stops) <= {"torque", "joint_limit", "stall"}
+    assert shares.get("stall", 0.0) <= 0.06
+
+
+def test_wide_objects_are_grasped_from_outside_the_links(xia):
+    frame, diag = xia
+    rows = frame["object"].isin([4, 6]).to_numpy()
+    print(f"mug and cuboid can: deepest penetration {diag['penetration_mm'][rows].max():.3f} mm")
+    assert diag["penetration_mm"][rows].max() <= 1.0
+
+
+def test_stiffer_object_reads_higher_with_less_travel():
+    frame = simulate_grasps("xia2021-objects", "reflex-takktile", objects=[11, 12], poses=[1, 2])
+    tactile = frame[[c for c in sensor_columns_of(frame) if "angle" not in c]]
+    peak = tactile.max(axis=1).groupby(frame["object"]).mean()
+    travel = frame.filter(like="spool_angle").sum(axis=1).groupby(frame["object"]).mean()
+    print(f"peak pressure (kPa) {peak.to_dict()}, summed spool travel (deg) {travel.to_dict()}")
+    assert peak[12] >= peak[11]
+    assert travel[12] < travel[11]
+
+
+def test_free_box_turns_toward_the_fingers():
+    noise = Noise(orientation_error=15.0)
+    frame, diag = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        objects=[6],
+        poses=[1, 3],
+        repeats=12,
+        noise=noise,
+        seed=3,
+        with_diagnostics=True,
+    )
+    rng = np.random.default_rng(3)
+    error = rng.uniform(-1.0, 1.0, len(frame)) * 15.0  # the draws simulate_grasps made
+    # The hand turns by -(angle + error); the box turning by -error squares it up.
+    towards = -np.sign(error) * diag["object_yaw_deg"].to_numpy()
+    print(f"mean turn towards the fingers' alignment: {towards.mean():.2f} deg")
+    assert towards.mean() > 0
+
+
+def test_readings_lie_within_the_sensor_range(xia, beams):
+    from hapnb.sim.defaults import FSR_MODEL, TAKKTILE_MODEL
+
+    noisy = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        objects=[1, 11],
+        repeats=2,
+        noise=Noise(sensor_noise=5.0),
+        seed=1,
+    )
+    for frame, model in ((xia[0], TAKKTILE_MODEL), (noisy, TAKKTILE_MODEL), (beams, FSR_MODEL)):
+        tactile = frame[[c for c in sensor_columns_of(frame) if "angle" not in c]].to_numpy()
+        lo, hi = model.bounds
+        assert tactile.min() >= lo
+        assert tactile.max() <= hi
+    counts = beams[list(sensor_columns_of(beams))].to_numpy()
+    np.testing.assert_array_equal(counts, np.round(counts))
+
+
+@_KNOWN
+def test_round_objects_read_alike_under_rotation(tmp_path):
+    frame = simulate_grasps(_shapes_catalogue(tmp_path), "reflex-takktile")
+    readings = _tactile(frame)
+    assert readings.max() > 0
+    spread = readings.std(axis=0).max()
+    print(f"largest std of a sensor over 36 angles: {spread:.3f} kPa")
+    assert spread <= 0.5  # the dataset's sensor noise
+
+
+@pytest.mark.parametrize(
+    ("beam", "period"),
+    [
+        ("SQ51", 90),
+        pytest.param("PLUS50", 90, marks=_KNOWN),
+        pytest.param("PLUS75", 90, marks=_KNOWN),
+        ("I50", 180),
+        ("I75", 180),
+    ],
+)
+def test_symmetric_sections_repeat(beams, beam, period):
+    rows = _by_angle(beams[beams["object"] == beam])
+    scale = max(np.abs(r).max() for r in rows.values())
+    for angle, reading in rows.items():
+        assert _same(reading, rows[(angle + period) % 360], scale), (beam, angle)
+
+
+@pytest.mark.parametrize(
+    "beam",
+    [
+        "SQ51",
+        "PLUS50",
+        pytest.param("I50", marks=_KNOWN),
+        pytest.param("I75", marks=_KNOWN),
+        "L50",
+        "L75",
+        "T50",
+        "T75",
+    ],
+)
+def test_sections_do_not_repeat_below_their_period(beams, beam):
+    period = {"SQ51": 90, "PLUS50": 90, "I50": 180, "I75": 180}.get(beam, 360)
+    rows = _by_angle(beams[beams["object"] == beam])
+    scale = max(np.abs(r).max() for r in rows.values())
+    for shift in range(10, period, 10):
+        assert any(not _same(r, rows[(a + shift) % 360], scale) for a, r in rows.items()), (
+            beam,
+            shift,
+        )
+
+
+def test_zero_noise_is_deterministic_and_seed_repeats():
+    kw = {"objects": [5, 18], "poses": [1, 2, 5], "repeats": 3}
+    a = simulate_grasps("xia2021-objects", "reflex-takktile", seed=1, **kw)
+    b = simulate_grasps("xia2021-objects", "reflex-takktile", seed=2, **kw)
+    pd.testing.assert_frame_equal(a, b)
+    noise = Noise(orientation_error=20, sensor_noise=5, encoder_noise=0.5, jitter_angle=1)
+    c = simulate_grasps("xia2021-objects", "reflex-takktile", seed=7, noise=noise, **kw)
+    d = simulate_grasps("xia2021-objects", "reflex-takktile", seed=7, noise=noise, **kw)
+    e = simulate_grasps("xia2021-objects", "reflex-takktile", seed=8, noise=noise, **kw)
+    pd.testing.assert_frame_equal(c, d)
+    assert not c.equals(e)
+
+
+def test_output_follows_the_schema():
+    frame = simulate_grasps("xia2021-objects", "reflex-takktile", objects=[1, 2], repeats=2)
+    validate_grasp_frame(frame)
+    sensors = sensor_columns_of(frame)
+    assert len(sensors) == 3 * (2 + 5 + 4)
+    assert {"f1_proximal_p1", "f3_distal_p4", "f2_spool_angle"} <= set(sensors)
+    beams = simulate_grasps("beams-table1", "soft-gripper", objects=["L50"], poses=[0])
+    assert len(sensor_columns_of(beams)) == 2 * (6 + 3)
+
+
+def test_diagnostics_align_row_by_row():
+    frame, diag = simulate_grasps(
+        "xia2021-objects", "reflex-takktile", objects=[3], poses=[1, 16], with_diagnostics=True
+    )
+    assert list(diag.index) == list(frame.index)
+    assert not set(diag.columns) & set(sensor_columns_of(frame))
+    top = diag["f1_stop"][frame["pose"] == 16].iloc[0]
+    assert top in {"torque", "joint_limit", "stall"}
+
+
+def test_catalogues_declare_what_the_papers_say():
+    objects = load_catalogue("xia2021-objects")
+    assert len(objects.objects) == 23
+    assert len(objects.poses) == 16
+    assert objects.object(11).section_names == objects.object(12).section_names
+    assert objects.object(11).stiffness != objects.object(12).stiffness
+    assert objects.object(16).section_names == objects.object(17).section_names
+    for k in range(19, 23):
+        differs = [
+            a != b
+            for a, b in zip(
+                objects.object(18).section_names, objects.object(k).section_names, strict=True
+            )
+        ]
+        assert differs == [i == k - 19 for i in range(4)]
+    beams = load_catalogue("beams-table1")
+    assert len(beams.objects) == 9
+    assert sorted(p.id for p in beams.poses) == list(range(-170, 190, 10))
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"catalogue": "no-such"}, "unknown catalogue 'no-such'"),
+        ({"hand": "robotiq"}, "unknown hand 'robotiq'"),
+        ({"objects": [99]}, "unknown object 99"),
+        ({"poses": [17]}, "pose 17 is outside"),
+        ({"repeats": 0}, "repeats must be"),
+    ],
+)
+def test_bad_input_is_named(kwargs, message):
+    args = {"catalogue": "xia2021-objects", "hand": "reflex-takktile"} | kwargs
+    catalogue, hand = args.pop("catalogue"), args.pop("hand")
+    with pytest.raises(ValueError, match=message):
+        simulate_grasps(catalogue, hand, **args)
+
+
+def test_noise_of_wrong_type_is_named():
+    with pytest.raises(TypeError, match=r"noise must be a hapnb\.sim\.Noise; got type"):
+        simulate_grasps("xia2021-objects", "reflex-takktile", noise=Noise)
+
+
+def test_negative_noise_is_named():
+    with pytest.raises(ValueError, match="sensor_noise must be a finite number >= 0; got -1"):
+        Noise(sensor_noise=-1)
+    with pytest.raises(ValueError, match="orientation_error"):
+        Noise(orientation_error=float("nan"))
+
+
+def test_empty_catalogue_is_named(tmp_path):
+    path = tmp_path / "empty.toml"
+    path.write_text('name = "nothing"\n[poses]\nheights_mm = [0.0]\nangles_deg = [0.0]\n')
+    with pytest.raises(ValueError, match="catalogue 'nothing' is empty"):
+        load_catalogue(path)
+
+
+def test_unknown_shape_is_named(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(
+        'name = "bad"\n[poses]\nheights_mm = [0.0]\nangles_deg = [0.0]\n'
+        '[materials]\nm = { stiffness_kpa = 1.0, friction = 0.5, density = 100.0 }\n[[objects]]\nid = 1\nmaterial = "m"\n'
+        'sections = [{ shape = "hexagon" }]\n'
+    )
+    with pytest.raises(ValueError, match="unknown shape 'hexagon'"):
+        load_catalogue(path)
+
+
+_GOOD_OBJECT = 'id = 1\nmaterial = "m"\nsections = [{ shape = "circle", r = 20 }]\n'
+_GOOD_POSES = "[poses]\nheights_mm = [0.0]\nangles_deg = [0.0, 90.0]\n"
+_GOOD_MATERIAL = "[materials]\nm = { stiffness_kpa = 1000.0, friction = 0.5, density = 100.0 }\n"
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        (
+            _GOOD_POSES + _GOOD_MATERIAL + '[[objects]]\nmaterial = "m"\nsections = ["x"]\n',
+            r"object #1 .* has no 'id'",
+        ),
+        (_GOOD_MATERIAL + "[[objects]]\n" + _GOOD_OBJECT, r"missing \[poses\]"),
+        (
+            _GOOD_POSES + _GOOD_MATERIAL + '[[objects]]\nid = 7\nmaterial = "m"\n',
+            r"object 7: missing 'sections'",
+        ),
+        (
+            _GOOD_POSES
+            + _GOOD_MATERIAL
+            + '[[objects]]\nid = 2\nmaterial = "m"\nsections = [{ shape = "circle", r = -3 }]\n',
+            r"object 2, section 1.*'r' must be > 0; got -3",
+        ),
+        (
+            _GOOD_POSES
+            + _GOOD_MATERIAL
+            + '[[objects]]\nid = 2\nmaterial = "m"\nsections = [{ shape = "rounded_rect", w = "a", h = 3 }]\n',
+            r"object 2, section 1.*'w' must be a number; got 'a'",
+        ),
+        (
+            _GOOD_POSES
+            + "[materials]\nm = { stiffness_kpa = 0.0, friction = 0.5, density = 1.0 }\n"
+            + "[[objects]]\n"
+            + _GOOD_OBJECT,
+            r"material 'm' stiffness_kpa must be > 0; got 0.0",
+        ),
+        (
+            _GOOD_POSES
+            + _GOOD_MATERIAL
+            + '[[objects]]\nid = 3\nmaterial = "m"\nsections = [{ shape = "polygon", vertices = [[0, 0], [1, 0]] }]\n',
+            r"object 3, section 1.*at least 3",
+        ),
+        (
+            _GOOD_POSES
+            + _GOOD_MATERIAL
+            + '[[objects]]\nid = 3\nmaterial = "m"\n'
+            + 'sections = [{ shape = "polygon", vertices = [[0, 0], [10, 0], [10, 0], [0, 10]] }]\n',
+            r"object 3, section 1.*repeats vertex \[10.0, 0.0\]",
+        ),
+        (
+            _GOOD_POSES
+            + _GOOD_MATERIAL
+            + '[[objects]]\nid = 4\nmaterial = "m"\nsections = [{ shape = "circle", r = 400 }]\n',
+            r"object 4, section 1.*beyond the scene",
+        ),
+        (
+            '[poses]\nheights_mm = [0.0, 50.0]\nangles_deg = [0.0, 90.0]\npose_id = "angle"\n'
+            + _GOOD_MATERIAL
+            + "[[objects]]\n"
+            + _GOOD_OBJECT,
+            r"ids would collide",
+        ),
+        (
+            '[poses]\nheights_mm = [0.0]\nangles_deg = [0.0]\npose_id = "angles"\n'
+            + _GOOD_MATERIAL
+            + "[[objects]]\n"
+            + _GOOD_OBJECT,
+            r"pose_id must be 'index' or 'angle'",
+        ),
+        (
+            "[poses]\nheights_mm = []\nangles_deg = [0.0]\n"
+            + _GOOD_MATERIAL
+            + "[[objects]]\n"
+            + _GOOD_OBJECT,
+            r"heights_mm must be a non-empty list",
+        ),
+    ],
+)
+def test_catalogue_errors_name_file_object_and_field(tmp_path, text, message):
+    path = tmp_path / "mine.toml"
+    path.write_text('name = "mine"\n' + text)
+    with pytest.raises(ValueError, match=message) as err:
+        load_catalogue(path)
+    assert "mine.toml" in str(err.value)
