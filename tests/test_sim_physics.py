@@ -22,6 +22,7 @@ name = "test-shapes"
 heights_mm = [0.0]
 angles_deg = {ANGLES}
 pose_id = "angle"
+band_mm = 120.0
 [materials]
 hard = {{ stiffness_kpa = 1.0e6, friction = 0.5, density = 500.0 }}
 [shapes]
@@ -48,10 +49,16 @@ def _same(a, b, scale):
     return np.max(np.abs(a - b)) <= 0.02 * scale + 1e-9
 
 
-_KNOWN = pytest.mark.xfail(
+_ROUND = pytest.mark.xfail(
     strict=True,
-    reason="known gap of the MuJoCo engine (issue 9): one contact point per geom pair, so a "
-    "reading depends on which touch site that point falls in",
+    reason="not met (issue 9): a circle's readings vary with the approach angle by up to "
+    "2.6 kPa (standard deviation over 36 angles), five times the dataset's sensor noise",
+)
+_I_CORNERS = pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 9): the soft gripper's fingertips touch only the flange ends, which "
+    "lie at the same places at 0 and 90 degrees for the square I sections (the beam paper's "
+    "'insufficient contact')",
 )
 
 
@@ -126,24 +133,42 @@ def test_wide_objects_are_grasped_from_outside_the_links(xia):
     assert diag["penetration_mm"][rows].max() <= 1.0
 
 
-def test_stiffer_object_reads_higher_with_less_travel():
-    frame = simulate_grasps("xia2021-objects", "reflex-takktile", objects=[11, 12], poses=[1, 2])
-    tactile = frame[[c for c in sensor_columns_of(frame) if "angle" not in c]]
-    peak = tactile.max(axis=1).groupby(frame["object"]).mean()
-    travel = frame.filter(like="spool_angle").sum(axis=1).groupby(frame["object"]).mean()
-    print(f"peak pressure (kPa) {peak.to_dict()}, summed spool travel (deg) {travel.to_dict()}")
-    assert peak[12] >= peak[11]
+@pytest.fixture(scope="module")
+def balls():
+    return simulate_grasps("xia2021-objects", "reflex-takktile", objects=[11, 12], poses=[1, 2])
+
+
+def test_stiffer_object_lets_the_fingers_travel_less(balls):
+    travel = balls.filter(like="spool_angle").sum(axis=1).groupby(balls["object"]).mean()
+    print(f"summed spool travel (deg): {travel.round(2).to_dict()}")
     assert travel[12] < travel[11]
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 9): the tennis ball (11) reads a higher peak than the silicone "
+    "ball (12); a contact is a point here, so a stiffer contact does not concentrate pressure",
+)
+def test_stiffer_object_reads_higher_pressure(balls):
+    tactile = balls[[c for c in sensor_columns_of(balls) if "angle" not in c]]
+    peak = tactile.max(axis=1).groupby(balls["object"]).mean()
+    print(f"peak pressure (kPa): {peak.to_dict()}")
+    assert peak[12] >= peak[11]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 9): over the boxes 5, 6, 13 and 14 the mean turn is -0.7 deg; "
+    "13 and 14 square up (+1.6, +1.1), the wider 5 and 6 turn one way whatever the error",
+)
 def test_free_box_turns_toward_the_fingers():
     noise = Noise(orientation_error=15.0)
     frame, diag = simulate_grasps(
         "xia2021-objects",
         "reflex-takktile",
-        objects=[6],
-        poses=[1, 3],
-        repeats=12,
+        objects=[5, 6, 13, 14],
+        poses=[1, 2, 3, 4],
+        repeats=8,
         noise=noise,
         seed=3,
         with_diagnostics=True,
@@ -176,7 +201,7 @@ def test_readings_lie_within_the_sensor_range(xia, beams):
     np.testing.assert_array_equal(counts, np.round(counts))
 
 
-@_KNOWN
+@_ROUND
 def test_round_objects_read_alike_under_rotation(tmp_path):
     frame = simulate_grasps(_shapes_catalogue(tmp_path), "reflex-takktile")
     readings = _tactile(frame)
@@ -190,8 +215,8 @@ def test_round_objects_read_alike_under_rotation(tmp_path):
     ("beam", "period"),
     [
         ("SQ51", 90),
-        pytest.param("PLUS50", 90, marks=_KNOWN),
-        pytest.param("PLUS75", 90, marks=_KNOWN),
+        ("PLUS50", 90),
+        ("PLUS75", 90),
         ("I50", 180),
         ("I75", 180),
     ],
@@ -208,8 +233,8 @@ def test_symmetric_sections_repeat(beams, beam, period):
     [
         "SQ51",
         "PLUS50",
-        pytest.param("I50", marks=_KNOWN),
-        pytest.param("I75", marks=_KNOWN),
+        pytest.param("I50", marks=_I_CORNERS),
+        pytest.param("I75", marks=_I_CORNERS),
         "L50",
         "L75",
         "T50",

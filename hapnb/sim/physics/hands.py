@@ -114,6 +114,9 @@ class Hand:
         The sensor model of :mod:`hapnb.sim.sensors`.
     encoders : bool
         Whether the hand reports joint angles (proximal and spool encoders).
+    spread : float
+        How far the pad rubber spreads a point load along the link (standard
+        deviation of a Gaussian), mm: a contact between two pads is read by both.
     """
 
     name: str
@@ -133,6 +136,7 @@ class Hand:
     skin_stiffness: float
     sensor_kind: str
     encoders: bool
+    spread: float = 3.0
 
     @property
     def sensor_columns(self) -> list[str]:
@@ -200,6 +204,7 @@ def reflex_takktile() -> Hand:
         skin_stiffness=1000.0,
         sensor_kind="takktile",
         encoders=True,
+        spread=3.0,
     )
 
 
@@ -217,16 +222,16 @@ def soft_gripper() -> Hand:
     return Hand(
         name="soft-gripper",
         fingers=(
-            Finger("f1", (10.0, 44.0, 0.0), +1, (p1, p2, d)),
-            Finger("f2", (10.0, -44.0, 0.0), -1, (p1, p2, d)),
+            Finger("f1", (10.0, 50.0, 0.0), +1, (p1, p2, d)),
+            Finger("f2", (10.0, -50.0, 0.0), -1, (p1, p2, d)),
         ),
-        object_distance=52.0,
+        object_distance=45.0,
         width=24.0,
         thickness=12.0,
         pad_length=7.0,
         pad_thickness=2.5,
         open_angle=15.0,
-        torque_limit=0.2,
+        torque_limit=0.15,
         servo_gain=4.0,
         damping=0.02,
         close_time=0.25,
@@ -235,6 +240,7 @@ def soft_gripper() -> Hand:
         skin_stiffness=600.0,
         sensor_kind="fsr",
         encoders=False,
+        spread=4.0,
     )
 
 

@@ -124,8 +124,6 @@ class Scene:
         Body id of the object (or member).
     free : bool
         Whether the object has a free joint (stands on the table).
-    pad_sensor_adr : ndarray of int
-        ``sensordata`` address of each pad's touch sensor, in :attr:`Hand.tactile_columns` order.
     pad_area : float
         One pad's area, m^2.
     proximal_qpos, tendon_ids, actuator_ids : ndarray of int
@@ -142,7 +140,6 @@ class Scene:
     hand: Hand
     object_body: int
     free: bool
-    pad_sensor_adr: np.ndarray
     pad_area: float
     proximal_qpos: np.ndarray
     tendon_ids: np.ndarray
@@ -275,14 +272,6 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
         act.set_to_position(kp=hand.servo_gain)
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
         act.forcerange = [-hand.torque_limit, hand.torque_limit]
-        for j, link in enumerate(f.links):
-            for i in range(len(link.sensors)):
-                spec.add_sensor(
-                    name=f"{f.name}_l{j}_touch{i}",
-                    type=mujoco.mjtSensor.mjSENS_TOUCH,
-                    objtype=mujoco.mjtObj.mjOBJ_SITE,
-                    objname=f"{f.name}_l{j}_site{i}",
-                )
 
 
 _SCENES: dict[tuple, Scene] = {}
@@ -294,7 +283,7 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     spec.compiler.degree = False
     spec.option.timestep = DT
     spec.option.gravity = [0, 0, -9.81]
-    spec.option.cone = mujoco.mjtCone.mjCONE_PYRAMIDAL
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_MULTICCD
     spec.option.noslip_iterations = 0
     if catalogue.mount == "table":
@@ -310,14 +299,6 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     _add_object(spec, catalogue, obj, hand)
     _add_hand(spec, hand)
     model = spec.compile()
-    sensor_adr = np.array(
-        [
-            model.sensor_adr[model.sensor(f"{f.name}_l{j}_touch{i}").id]
-            for f in hand.fingers
-            for j, link in enumerate(f.links)
-            for i in range(len(link.sensors))
-        ]
-    )
     pad_sites = np.array(
         [
             model.site(f"{f.name}_l{j}_site{i}").id
@@ -338,7 +319,6 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         hand=hand,
         object_body=body,
         free=catalogue.mount == "table",
-        pad_sensor_adr=sensor_adr,
         pad_area=hand.pad_length * hand.width * _MM**2,
         proximal_qpos=np.array(
             [model.jnt_qposadr[model.joint(f"{f.name}_j0").id] for f in hand.fingers]

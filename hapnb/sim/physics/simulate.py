@@ -30,6 +30,7 @@ import mujoco
 import numpy as np
 import pandas as pd
 from mujoco import rollout
+from scipy.special import erf as _erf
 from tqdm.auto import tqdm
 
 from ..catalogue import Catalogue, load_catalogue
@@ -69,6 +70,8 @@ class SettledGrasp:
         First-joint angle and tendon length (sum of the joint angles), degrees.
     penetration_mm : ndarray of shape (n,)
         Deepest interpenetration of hand and object, mm (0 without contact).
+    indentation_mm : ndarray of shape (n,)
+        Contact-force-weighted mean interpenetration, mm: how far the fingers sink in.
     object_shift_mm, object_yaw_deg : ndarray of shape (n,)
         How far the object moved on the table, and how much it turned.
     standoff_mm : ndarray of shape (n,)
@@ -88,11 +91,29 @@ class SettledGrasp:
     proximal: np.ndarray
     spool: np.ndarray
     penetration_mm: np.ndarray
+    indentation_mm: np.ndarray
     object_shift_mm: np.ndarray
     object_yaw_deg: np.ndarray
     standoff_mm: np.ndarray
     stops: np.ndarray
     contacts: list[np.ndarray]
+
+
+def _near(
+    model: mujoco.MjModel, data: mujoco.MjData, geoms: list[int], others: np.ndarray, within: float
+) -> bool:
+    """Whether any of ``geoms`` lies within ``within`` metres of any of ``others``."""
+    fromto = np.zeros(6)
+    for g in geoms:
+        for o in others:
+            if mujoco.mj_geomDistance(model, data, g, int(o), within, fromto) < within:
+                return True
+    return False
+
+
+def _phi(x: np.ndarray) -> np.ndarray:
+    """Standard normal CDF."""
+    return 0.5 * (1.0 + _erf(x / math.sqrt(2.0)))
 
 
 def _yaw_quat(yaw: np.ndarray) -> np.ndarray:
@@ -226,23 +247,34 @@ def settle_grasps(
         model, datas, state0[None], control, control_spec=_CONTROL, nstep=n_step
     )
     final = state[:, -1, :]
-    pad_force = sensordata[:, -1, scene.pad_sensor_adr]
+    del sensordata
 
     nq = model.nq
     qpos = final[:, 1 : 1 + nq]
     penetration = np.zeros(n)
+    indentation = np.zeros(n)
+    pad_force = np.zeros((n, hand.n_pads))
     stops = np.empty((n, len(hand.fingers)), dtype=object)
     contacts: list[np.ndarray] = []
     object_geoms = set(scene.object_geoms.tolist())
     table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
-    hand_geom_finger = {}
+    # Each finger geom: its finger, its body, and its link's pads (first index, centres in m).
+    link_of_geom: dict[int, tuple[int, int, int, np.ndarray]] = {}
+    first = 0
     for k, f in enumerate(hand.fingers):
-        for j in range(len(f.links)):
+        for j, link in enumerate(f.links):
             body = model.body(f"{f.name}_l{j}").id
             for g in np.flatnonzero(model.geom_bodyid == body):
-                hand_geom_finger[int(g)] = k
+                link_of_geom[int(g)] = (k, body, first, np.asarray(link.sensors) * _MM)
+            first += len(link.sensors)
+    finger_geoms = [
+        [g for g, (k2, *_rest) in link_of_geom.items() if k2 == k] for k in range(len(hand.fingers))
+    ]
+    half_pad = hand.pad_length / 2 * _MM
+    sigma = hand.spread * _MM
     hand_geoms = set(scene.hand_geoms.tolist())
     act_force = np.empty((n, len(hand.fingers)))
+    wrench = np.zeros(6)
     for i in range(n):
         mujoco.mj_setState(model, data, final[i], _STATE)
         data.mocap_pos[scene.mocap_id] = mocap_pos[i]
@@ -251,23 +283,42 @@ def settle_grasps(
         mujoco.mj_forward(model, data)
         touching = np.zeros(len(hand.fingers), dtype=bool)
         pts = []
-        deepest = 0.0
-        for con in data.contact[: data.ncon]:
+        deepest, depth_force, total_force = 0.0, 0.0, 0.0
+        for c_index, con in enumerate(data.contact[: data.ncon]):
             g1, g2 = int(con.geom1), int(con.geom2)
             for a, b in ((g1, g2), (g2, g1)):
-                if a in table and b in hand_geom_finger:
-                    touching[hand_geom_finger[b]] = True
-            if (g1 in object_geoms and g2 in hand_geoms) or (
-                g2 in object_geoms and g1 in hand_geoms
-            ):
-                deepest = max(deepest, -float(con.dist))
-                pts.append(np.asarray(con.pos) / _MM)
-                finger = hand_geom_finger.get(g1 if g2 in object_geoms else g2)
-                if finger is not None:
-                    touching[finger] = True
+                if a in table and b in link_of_geom:
+                    touching[link_of_geom[b][0]] = True
+            if g1 in object_geoms and g2 in hand_geoms:
+                finger_geom = g2
+            elif g2 in object_geoms and g1 in hand_geoms:
+                finger_geom = g1
+            else:
+                continue
+            if finger_geom in link_of_geom:
+                touching[link_of_geom[finger_geom][0]] = True
+            if con.efc_address < 0:
+                continue
+            mujoco.mj_contactForce(model, data, c_index, wrench)
+            normal = float(wrench[0])
+            deepest = max(deepest, -float(con.dist))
+            depth_force += normal * max(-float(con.dist), 0.0)
+            total_force += normal
+            pts.append(np.asarray(con.pos) / _MM)
+            if finger_geom not in link_of_geom:
+                continue
+            _, body, start, centres = link_of_geom[finger_geom]
+            along = (np.asarray(con.pos) - data.xpos[body]) @ data.xmat[body].reshape(3, 3)[:, 0]
+            # The pad rubber spreads a point load along the link (Gaussian, sigma = spread):
+            # each pad reads the share of it that falls on its footprint.
+            share = _phi((centres + half_pad - along) / sigma) - _phi((centres - half_pad - along) / sigma)
+            pad_force[i, start : start + len(centres)] += normal * share
         penetration[i] = deepest / _MM
+        indentation[i] = depth_force / total_force / _MM if total_force > 0 else 0.0
         contacts.append(np.array(pts).reshape(-1, 3))
         act_force[i] = data.actuator_force[scene.actuator_ids]
+        for k in np.flatnonzero(~touching):
+            touching[k] = _near(model, data, finger_geoms[k], scene.object_geoms, 0.5 * _MM)
         for k, f in enumerate(hand.fingers):
             at_limit = any(
                 data.qpos[adr]
@@ -300,6 +351,7 @@ def settle_grasps(
         proximal=proximal,
         spool=spool,
         penetration_mm=penetration,
+        indentation_mm=indentation,
         object_shift_mm=shift,
         object_yaw_deg=yaw_change,
         standoff_mm=standoff,
@@ -403,6 +455,7 @@ def simulate_grasps(
         "object_shift_mm": np.empty(n),
         "object_yaw_deg": np.empty(n),
         "penetration_mm": np.empty(n),
+        "indentation_mm": np.empty(n),
         "standoff_mm": np.empty(n),
     }
     stops = np.empty((n, n_f), dtype=object)
@@ -418,6 +471,7 @@ def simulate_grasps(
         diag["object_shift_mm"][sel] = settled.object_shift_mm
         diag["object_yaw_deg"][sel] = settled.object_yaw_deg
         diag["penetration_mm"][sel] = settled.penetration_mm
+        diag["indentation_mm"][sel] = settled.indentation_mm
         diag["standoff_mm"][sel] = settled.standoff_mm
         stops[sel] = settled.stops
 
