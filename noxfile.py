@@ -57,7 +57,6 @@ def benchmark(session: nox.Session) -> None:
     _install(session)
     session.run("python", "benchmarks/bench_information_gain.py", *session.posargs)
     session.run("python", "benchmarks/bench_simulator.py")
-    session.run("python", "benchmarks/bench_physics.py")
     session.run("python", "benchmarks/bench_policies.py")
 
 

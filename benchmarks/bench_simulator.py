@@ -1,45 +1,45 @@
-"""Benchmark: simulated grasps per second, for both hands.
+"""Benchmark: simulated grasps per second for both hands, serial and parallel, in one run.
 
-Run with ``nox -s benchmark``. Times ``simulate_grasps`` on the full catalogue
-(best of several runs after a warm-up) and prints grasps per second; the
-goal for the ReFlex-like hand is at least 10,000 per second on this machine.
+Run with ``nox -s benchmark`` (or ``python benchmarks/bench_simulator.py``). Each hand's
+full dataset (10 repeats of every object and pose) is simulated once with one thread and
+once with every core, and the rates are printed side by side with their ratio. The goal
+for the ReFlex-like hand is at least 300 grasps/s on 2 cores.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import time
 
-from hapnb.sim import Noise, load_catalogue, simulate_grasps
+from hapnb.sim import Noise, simulate_grasps
 
 
-def rate(catalogue: str, hand: str, repeats: int, runs: int) -> float:
-    """Best grasps per second over ``runs`` runs."""
-    cat = load_catalogue(catalogue)
-    noise = Noise(orientation_error=20, sensor_noise=5, encoder_noise=0.5)
-    simulate_grasps(cat, hand, repeats=1, noise=noise)  # warm-up: sections and caches
-    best = float("inf")
-    n = 0
-    for seed in range(runs):
-        start = time.perf_counter()
-        frame = simulate_grasps(cat, hand, repeats=repeats, noise=noise, seed=seed)
-        best = min(best, time.perf_counter() - start)
-        n = len(frame)
-    return n / best
+def rate(catalogue: str, hand: str, repeats: int, threads: int) -> float:
+    """Grasps per second of one full dataset."""
+    noise = Noise(orientation_error=20, sensor_noise=0.5, encoder_noise=0.3)
+    start = time.perf_counter()
+    frame = simulate_grasps(catalogue, hand, repeats=repeats, noise=noise, n_threads=threads)
+    return len(frame) / (time.perf_counter() - start)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--repeats", type=int, default=30)
-    parser.add_argument("--runs", type=int, default=5)
+    parser.add_argument("--repeats", type=int, default=10)
     args = parser.parse_args()
+    cores = os.cpu_count() or 1
+    simulate_grasps("xia2021-objects", "reflex-takktile", objects=[1], poses=[1])  # warm-up
     for catalogue, hand in (
         ("xia2021-objects", "reflex-takktile"),
         ("beams-table1", "soft-gripper"),
     ):
-        r = rate(catalogue, hand, args.repeats, args.runs)
-        print(f"{hand:16s} on {catalogue:16s}: {r:10,.0f} grasps/s")
-    print("goal: >= 10,000 grasps/s for reflex-takktile")
+        serial = rate(catalogue, hand, args.repeats, 1)
+        parallel = rate(catalogue, hand, args.repeats, cores)
+        print(
+            f"{hand:16s}: serial {serial:7.0f} grasps/s, {cores} threads {parallel:7.0f} grasps/s"
+            f" (x{parallel / serial:.2f})"
+        )
+    print("goal: >= 300 grasps/s for reflex-takktile on 2 cores")
 
 
 if __name__ == "__main__":

@@ -1,20 +1,27 @@
-"""A planar grasp simulator: readings from geometry, contact and sensor models.
+"""A MuJoCo grasp simulator: scenes built in code, contact physics, sensor models.
 
 Neither paper's raw sensor data is public, so every experiment that needs raw
 measurements takes them from here, and every figure made from them says so.
 
-* :mod:`~hapnb.sim.geometry`: cross-sections as signed distance functions;
-* :mod:`~hapnb.sim.catalogue`: the object and beam catalogues (TOML data);
-* :mod:`~hapnb.sim.hands`: the ReFlex-TakkTile-like hand, the soft gripper,
-  and the closing routine they share;
-* :mod:`~hapnb.sim.simulate`: :func:`simulate_grasps`, the batch call.
+* :mod:`~hapnb.sim.geometry`: cross-sections as signed distance functions (symmetry);
+* :mod:`~hapnb.sim.convex`: cross-sections as unions of convex pieces (collision geometry);
+* :mod:`~hapnb.sim.catalogue`: the object and beam catalogues (TOML data), validated;
+* :mod:`~hapnb.sim.hands`: the ReFlex-TakkTile-like hand and the soft gripper, as parameters;
+* :mod:`~hapnb.sim.scene`: MuJoCo scenes built with ``MjSpec``;
+* :mod:`~hapnb.sim.sensors`: TakkTile and FSR models;
+* :mod:`~hapnb.sim.noise`: :class:`Noise`, every uncertainty of a grasp;
+* :mod:`~hapnb.sim.simulate`: :func:`simulate_grasps`, batches through ``mujoco.rollout``;
+* :mod:`~hapnb.sim.cache`: simulated datasets cached on disk by a hash of their inputs;
+* :mod:`~hapnb.sim.checks`: the physics checks the reports print;
+* :mod:`~hapnb.sim.drawing`: matplotlib top and side views of settled grasps.
 """
 
 from __future__ import annotations
 
 from .catalogue import CATALOGUES, Catalogue, load_catalogue
 from .hands import HANDS, Hand, get_hand
-from .simulate import Noise, simulate_grasps
+from .noise import Noise
+from .simulate import simulate_grasps
 
 __all__ = [
     "CATALOGUES",

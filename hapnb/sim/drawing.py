@@ -1,102 +1,213 @@
-"""Drawings of simulated grasps: the section, the closed fingers, the sensors by reading."""
+"""Drawings of settled MuJoCo grasps with matplotlib (no OpenGL).
+
+:func:`draw_grasp` shows one grasp in the hand's frame: a top view at the grasp
+height and a side view, with the links, the pads coloured by reading, the
+object where it ended, and the hand-object contact points.
+"""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
+import mujoco
 import numpy as np
 import pandas as pd
+from matplotlib import colormaps
 from matplotlib.axes import Axes
+from matplotlib.cm import ScalarMappable
+from matplotlib.collections import PolyCollection
+from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-from matplotlib.patches import Polygon
+from scipy.spatial import ConvexHull
 
 from ..schema import sensor_columns_of
-from .catalogue import Catalogue
-from .hands import Hand
-from .simulate import GraspGeometry, grasp_geometry
+from .catalogue import Catalogue, load_catalogue
+from .hands import Hand, get_hand
+from .scene import grasp_height
+from .simulate import SettledGrasp, settle_grasps
 
-__all__ = ["SIMULATED", "draw_grasp", "plot_grasp_gallery", "plot_readings_heatmap"]
+__all__ = [
+    "SIMULATED",
+    "draw_grasp",
+    "plot_grasp_gallery",
+    "plot_readings_heatmap",
+    "settled_views",
+]
 
 #: The note every figure made from simulated data carries.
-SIMULATED = "Data: hapnb simulator (not the paper's measurements)"
+SIMULATED = "Data: hapnb MuJoCo simulator (not the paper's measurements)"
+
+_MM = 1e-3
 
 
-def _link_outline(
-    origin: np.ndarray, direction: np.ndarray, length: float, half: float
-) -> np.ndarray:
-    normal = np.array([-direction[1], direction[0]])
-    tip = origin + length * direction
-    return np.array(
-        [origin + half * normal, tip + half * normal, tip - half * normal, origin - half * normal]
+def _geom_points(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> np.ndarray:
+    """World points (mm) outlining geom ``g``'s volume."""
+    t = model.geom_type[g]
+    size = model.geom_size[g]
+    if t == mujoco.mjtGeom.mjGEOM_BOX:
+        local = (
+            np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * size
+        )
+    elif t == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        a = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+        ring = np.column_stack([size[0] * np.cos(a), size[0] * np.sin(a)])
+        local = np.vstack(
+            [
+                np.column_stack([ring, np.full(32, -size[1])]),
+                np.column_stack([ring, np.full(32, size[1])]),
+            ]
+        )
+    elif t == mujoco.mjtGeom.mjGEOM_MESH:
+        m = model.geom_dataid[g]
+        start, count = model.mesh_vertadr[m], model.mesh_vertnum[m]
+        local = model.mesh_vert[start : start + count]
+    else:
+        return np.zeros((0, 3))
+    return (data.geom_xpos[g] + local @ data.geom_xmat[g].reshape(3, 3).T) / _MM
+
+
+def _hull(points: np.ndarray) -> np.ndarray | None:
+    if len(points) < 3:
+        return None
+    try:
+        return points[ConvexHull(points).vertices]
+    except Exception:  # noqa: BLE001 - a flat outline (a thin pad seen edge-on) has no hull
+        return None
+
+
+def settled_views(
+    catalogue: str | Catalogue,
+    hand: str | Hand,
+    object_id: Any,
+    pose_id: Any,
+    *,
+    angle_error: float = 0.0,
+) -> dict[str, Any]:
+    """Outlines of one settled, noise-free grasp in the hand's frame (u, v, z), mm.
+
+    Returns a dict with ``hand``, ``settled`` (:class:`SettledGrasp`),
+    ``height`` (mm), ``top`` and ``side`` (lists of (kind, polygon) with kind
+    ``"object"``, ``"link"`` or ``"pad"``), ``pad_force`` (N), ``contacts``
+    (hand-frame points) and ``top_object`` (outlines of the object's slice at
+    the grasp height).
+    """
+    cat = load_catalogue(catalogue)
+    the_hand = get_hand(hand)
+    pose = cat.pose(pose_id)
+    settled: SettledGrasp = settle_grasps(
+        cat,
+        the_hand,
+        object_id,
+        np.array([pose.height_index]),
+        np.array([pose.angle + angle_error]),
+        np.zeros((1, 2)),
+        n_threads=1,
     )
+    model = settled.scene.model
+    data = mujoco.MjData(model)
+    data.qpos[:] = settled.qpos[0]
+    data.mocap_pos[settled.scene.mocap_id] = settled.mocap_pos[0]
+    data.mocap_quat[settled.scene.mocap_id] = settled.mocap_quat[0]
+    mujoco.mj_forward(model, data)
+    origin = settled.mocap_pos[0] / _MM
+    yaw = 2 * math.atan2(settled.mocap_quat[0, 3], settled.mocap_quat[0, 0])
+    c, s = math.cos(-yaw), math.sin(-yaw)
+
+    def to_hand(p: np.ndarray) -> np.ndarray:
+        d = p - origin
+        return np.column_stack([c * d[:, 0] - s * d[:, 1], s * d[:, 0] + c * d[:, 1], d[:, 2]])
+
+    objects = set(settled.scene.object_geoms.tolist())
+
+    top, side, top_object = [], [], []
+    height = grasp_height(cat, pose.height_index, the_hand)
+    for g in range(model.ngeom):
+        if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE or model.geom_contype[g] == 0:
+            continue
+        kind = "object" if g in objects else "link"
+        pts = to_hand(_geom_points(model, data, g))
+        if not len(pts):
+            continue
+        top_hull = _hull(pts[:, :2])
+        side_hull = _hull(pts[:, [0, 2]])
+        if top_hull is not None:
+            top.append((kind, top_hull, g))
+        if side_hull is not None:
+            side.append((kind, side_hull, g))
+        if kind == "object" and pts[:, 2].min() <= 0 <= pts[:, 2].max() and top_hull is not None:
+            top_object.append(top_hull)
+    for i, site in enumerate(settled.scene.pad_sites):
+        half = model.site_size[site]
+        local = (
+            np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-0.5, 0.5) for sz in (-1, 1)])
+            * half
+        )
+        pts = to_hand((data.site_xpos[site] + local @ data.site_xmat[site].reshape(3, 3).T) / _MM)
+        for key, cols in (("top", [0, 1]), ("side", [0, 2])):
+            hull = _hull(pts[:, cols])
+            if hull is not None:
+                (top if key == "top" else side).append(("pad", hull, i))
+    contacts = to_hand(settled.contacts[0]) if len(settled.contacts[0]) else np.zeros((0, 3))
+    return {
+        "hand": the_hand,
+        "settled": settled,
+        "height": height,
+        "top": top,
+        "side": side,
+        "top_object": top_object,
+        "pad_force": settled.pad_force[0],
+        "contacts": contacts,
+        "pad_sites": settled.scene.pad_sites,
+    }
 
 
 def draw_grasp(
-    ax: Axes, geometry: GraspGeometry, *, vmax: float | None = None, title: str | None = None
+    views: dict[str, Any],
+    axes: Sequence[Axes],
+    *,
+    vmax: float | None = None,
+    title: str | None = None,
 ) -> Any:
-    """Draw one grasp on ``ax``: section filled grey, links, sensors coloured by reading.
+    """Draw a grasp's top view on ``axes[0]`` and side view on ``axes[1]``.
 
-    Returns the scatter of sensors (for a colour bar).
+    Pads are coloured by their normal force (N). Returns the pad collection of
+    the top view (for a colour bar).
     """
-    hand = geometry.hand
-    extent = 120.0
-    grid = np.linspace(-extent, extent, 481)
-    xx, yy = np.meshgrid(grid, grid + 40.0)
-    values = geometry.sdf(np.stack([xx, yy], axis=-1))
-    if np.isfinite(values).any() and values.min() < 0:
-        ax.contourf(xx, yy, values, levels=[-1e9, 0.0], colors=["0.75"])
-        ax.contour(xx, yy, values, levels=[0.0], colors=["0.3"], linewidths=0.8)
-    half_core = hand.core_half_width
-    half_skin = hand.core_half_width + hand.skin_thickness
-    pose = geometry.pose
-    for k, f in enumerate(hand.fingers):
-        for origin, direction, length in (
-            (pose.base[k], pose.proximal_dir[0, k], f.proximal_length),
-            (pose.joint[0, k], pose.distal_dir[0, k], f.distal_length),
-        ):
-            ax.add_patch(
-                Polygon(
-                    _link_outline(origin, direction, length, half_skin),
-                    closed=True,
-                    fc="#f2d7b6",
-                    ec="none",
-                    zorder=2,
-                )
-            )
-            ax.add_patch(
-                Polygon(
-                    _link_outline(origin, direction, length, half_core),
-                    closed=True,
-                    fc="#5b6b7c",
-                    ec="none",
-                    zorder=3,
-                )
-            )
-        ax.text(*(pose.base[k] + np.array([0, -9])), f.name, ha="center", fontsize=7)
-    ax.plot([-70, 70], [0, 0], color="black", lw=3, zorder=1)
-    centres = geometry.sensors[:, 2, :]
-    vmax = vmax or max(float(geometry.tactile.max()), 1.0)
-    scatter = ax.scatter(
-        centres[:, 0],
-        centres[:, 1],
-        c=geometry.tactile,
-        cmap="inferno",
-        vmin=0,
-        vmax=vmax,
-        s=14,
-        edgecolors="white",
-        linewidths=0.4,
-        zorder=4,
-    )
-    ax.set_aspect("equal")
-    ax.set_xlim(-95, 95)
-    ax.set_ylim(-20, 130)
-    ax.set_xticks([])
-    ax.set_yticks([])
+    force = views["pad_force"]
+    vmax = vmax or max(float(force.max()), 1.0)
+    cmap = colormaps["viridis"]
+    result = None
+    for ax, key, cols in ((axes[0], "top", (0, 1)), (axes[1], "side", (0, 2))):
+        polys, colours, edges = [], [], []
+        for kind, poly, g in views[key]:
+            polys.append(poly)
+            if kind == "object":
+                full = key == "side" or any(np.array_equal(poly, o) for o in views["top_object"])
+                colours.append((0.6, 0.65, 0.75, 0.9 if full else 0.25))
+                edges.append("0.3")
+            elif kind == "pad":
+                colours.append(cmap(min(force[g] / vmax, 1.0)))
+                edges.append("k")
+            else:
+                colours.append((0.3, 0.3, 0.33, 0.85))
+                edges.append("0.1")
+        collection = PolyCollection(polys, facecolors=colours, edgecolors=edges, linewidths=0.5)
+        ax.add_collection(collection)
+        if len(views["contacts"]):
+            ax.plot(views["contacts"][:, cols[0]], views["contacts"][:, cols[1]], "r.", ms=4)
+        ax.set_aspect("equal")
+        ax.autoscale_view()
+        ax.set_xlabel("u (mm)", fontsize=7)
+        ax.set_ylabel("v (mm)" if key == "top" else "z (mm)", fontsize=7)
+        ax.tick_params(labelsize=6)
+        if key == "top":
+            result = collection
     if title:
-        ax.set_title(title, fontsize=8)
-    return scatter
+        axes[0].set_title(title, fontsize=7)
+    axes[1].set_title("side", fontsize=7)
+    return result
 
 
 def plot_grasp_gallery(
@@ -104,24 +215,41 @@ def plot_grasp_gallery(
     hand: str | Hand,
     grasps: Sequence[tuple[Any, Any]],
     *,
-    ncols: int = 4,
-    title: str = "Simulated grasps",
+    angle_error: float = 0.0,
+    ncols: int = 2,
+    title: str | None = None,
 ) -> Figure:
-    """A grid of :func:`draw_grasp` panels for (object, pose) pairs, one shared colour scale."""
-    geometries = [grasp_geometry(catalogue, hand, o, p) for o, p in grasps]
-    vmax = max(*(float(g.tactile.max()) for g in geometries), 1.0)
-    nrows = int(np.ceil(len(grasps) / ncols))
-    fig = Figure(figsize=(2.6 * ncols + 0.8, 2.3 * nrows + 0.6), layout="constrained")
-    axes = fig.subplots(nrows, ncols, squeeze=False)
-    scatter = None
-    for ax, geo, (obj, pose) in zip(axes.flat, geometries, grasps, strict=False):
-        scatter = draw_grasp(ax, geo, vmax=vmax, title=f"object {obj}, pose {pose}")
-    for ax in axes.flat[len(grasps) :]:
-        ax.set_axis_off()
-    unit = "kPa" if geometries[0].hand.sensor_kind == "pressure" else "FSR counts"
-    fig.colorbar(scatter, ax=axes, label=f"sensor reading ({unit})", shrink=0.7)
-    fig.suptitle(title)
-    fig.text(0.01, 0.005, SIMULATED, fontsize=7, color="0.35")
+    """Top and side views of several noise-free grasps, ``[(object, pose), ...]``.
+
+    Each grasp gets two panels: the top view at the grasp height (the object's
+    slice there drawn solid, its other heights faint) and the side view.
+    """
+    cat = load_catalogue(catalogue)
+    views = [settled_views(cat, hand, o, p, angle_error=angle_error) for o, p in grasps]
+    vmax = max(*(float(v["pad_force"].max()) for v in views), 1.0)
+    nrows = math.ceil(len(views) / ncols)
+    fig = Figure(figsize=(5.2 * ncols, 2.9 * nrows + 0.8), layout="constrained")
+    axes = fig.subplots(nrows, 2 * ncols, squeeze=False, width_ratios=[1.25, 1] * ncols)
+    last = None
+    for k, (view, (o, p)) in enumerate(zip(views, grasps, strict=True)):
+        r, c = divmod(k, ncols)
+        obj = cat.object(o)
+        stops = ", ".join(view["settled"].stops[0])
+        last = draw_grasp(
+            view,
+            (axes[r, 2 * c], axes[r, 2 * c + 1]),
+            vmax=vmax,
+            title=f"{obj.name[:22]} ({o}), pose {p}\nstops: {stops}",
+        )
+    for k in range(len(views), nrows * ncols):
+        r, c = divmod(k, ncols)
+        axes[r, 2 * c].set_visible(False)
+        axes[r, 2 * c + 1].set_visible(False)
+    if last is not None:
+        sm = ScalarMappable(cmap="viridis", norm=Normalize(0, vmax))
+        fig.colorbar(sm, ax=axes, shrink=0.5, label="force on the pad (N)")
+    fig.suptitle(f"{title or 'Simulated grasps'} (red dots: contacts)", fontsize=10)
+    fig.text(0.01, 0.003, SIMULATED, fontsize=7, color="0.4")
     return fig
 
 

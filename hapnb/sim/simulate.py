@@ -1,11 +1,19 @@
-"""Simulate batches of grasps: (catalogue, hand, poses, repeats, noise, seed) -> tidy table.
+"""Simulate batches of grasps in MuJoCo: (catalogue, hand, poses, repeats, noise, seed) -> table.
 
-The output follows :mod:`hapnb.schema`: one row per grasp, columns
-``object``, ``pose``, ``height``, ``angle``, ``trial`` and one column per
-sensor of the hand (:attr:`hapnb.sim.hands.Hand.sensor_columns`); encoder
-readings in degrees, TakkTile pressures in kPa, FSR readings in 10-bit counts.
+Every grasp is one MuJoCo rollout of the scene of :mod:`hapnb.sim.scene`: the
+hand's mount is placed for the pose (height, approach angle, this grasp's
+orientation error, offset and jitter), the tendon servos are ramped from the
+open to the closed pose, and the state after the hold is read. All grasps of
+one object run in one call of :func:`mujoco.rollout.rollout`, on threads.
 
-All uncertainty is explicit in :class:`Noise` and all randomness comes from
+The output follows :mod:`hapnb.schema`: one row per grasp, columns ``object``,
+``pose``, ``height``, ``angle``, ``trial`` and one column per sensor of the
+hand (:attr:`hapnb.sim.hands.Hand.sensor_columns`); encoders in degrees,
+TakkTile pressures in kPa, FSR readings in integer 10-bit counts.
+
+All uncertainty is explicit in :class:`hapnb.sim.Noise` (the same fields as the
+planar engine's; the orientation error turns the object about its vertical axis
+relative to the hand), and all randomness comes from
 one seeded generator, drawn in a fixed order, so a seed gives the same table
 twice; with every noise level at zero no random number changes the result.
 """
@@ -13,109 +21,352 @@ twice; with every noise level at zero no random number changes the result.
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import Any
 
+import mujoco
 import numpy as np
 import pandas as pd
+from mujoco import rollout
+from scipy.special import erf as _erf
+from tqdm.auto import tqdm
 
+from . import cache as _cache
 from .catalogue import Catalogue, load_catalogue
-from .hands import ClosedPose, Hand, close_fingers, get_hand, sensor_points
+from .hands import Hand, get_hand
+from .noise import Noise
+from .scene import DT, Scene, build_scene, grasp_height
 
-__all__ = ["GraspGeometry", "Noise", "grasp_geometry", "simulate_grasps"]
+__all__ = ["STOPS", "SettledGrasp", "settle_grasps", "simulate_grasps"]
 
-_CHUNK = 256
+#: What stopped a finger: its servo at the torque limit while touching, a joint limit, or neither.
+STOPS = ("torque", "joint_limit", "stall")
+
+_CONTROL = (
+    mujoco.mjtState.mjSTATE_CTRL
+    | mujoco.mjtState.mjSTATE_MOCAP_POS
+    | mujoco.mjtState.mjSTATE_MOCAP_QUAT
+)
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_MM = 1e-3
 
 
 @dataclass(frozen=True)
-class Noise:
-    """Uncertainty of a simulated grasp. All zero by default (exact, repeatable grasps).
+class SettledGrasp:
+    """The settled MuJoCo state of grasps of one object, and what it says.
 
     Attributes
     ----------
-    orientation_error : float
-        Half-width of a uniform error on the approach angle, degrees (the
-        paper's Scenario 2 uses 20).
-    position_offset : float
-        Half-width of a uniform offset of the object's centre along each hand
-        axis, mm.
-    sensor_noise : float
-        Standard deviation of additive Gaussian noise on every tactile reading,
-        in the sensor's units (kPa, or FSR counts).
-    encoder_noise : float
-        Standard deviation of Gaussian noise on the joint encoders, degrees.
-    jitter_angle : float
-        Standard deviation of the repeat-to-repeat change of approach angle, degrees.
-    jitter_position : float
-        Standard deviation of the repeat-to-repeat change of position, mm.
+    scene : Scene
+        The scene they ran in.
+    qpos : ndarray of shape (n, nq)
+        Final joint positions.
+    mocap_pos, mocap_quat : ndarray of shape (n, 3), (n, 4)
+        The mount's pose in each grasp.
+    pad_force : ndarray of shape (n, n_pads)
+        Normal force on each pad, N.
+    proximal, spool : ndarray of shape (n, n_fingers)
+        First-joint angle and tendon length (sum of the joint angles), degrees.
+    penetration_mm : ndarray of shape (n,)
+        Deepest interpenetration of hand and object, mm (0 without contact).
+    indentation_mm : ndarray of shape (n,)
+        Contact-force-weighted mean interpenetration, mm: how far the fingers sink in.
+    contact_force_n : ndarray of shape (n,)
+        Sum of the normal forces between hand and object, N.
+    object_shift_mm, object_yaw_deg : ndarray of shape (n,)
+        How far the object moved on the table, and how much it turned.
+    standoff_mm : ndarray of shape (n,)
+        How far the hand stood back from its set distance so that the open
+        fingers cleared the object (0 for most grasps).
+    stops : ndarray of shape (n, n_fingers) of str
+        What stopped each finger (:data:`STOPS`).
+    contacts : list of ndarray
+        Per grasp, the world positions (mm) of hand-object contacts.
     """
 
-    orientation_error: float = 0.0
-    position_offset: float = 0.0
-    sensor_noise: float = 0.0
-    encoder_noise: float = 0.0
-    jitter_angle: float = 0.0
-    jitter_position: float = 0.0
-
-    def __post_init__(self) -> None:
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if not isinstance(value, int | float) or not math.isfinite(value) or value < 0:
-                raise ValueError(
-                    f"noise level {f.name} must be a finite number >= 0; got {value!r}"
-                )
-
-
-def _rotate(points: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotate points (G, ..., 2) counter-clockwise by angle (G,) radians."""
-    c = np.cos(angle).reshape((-1,) + (1,) * (points.ndim - 2))
-    s = np.sin(angle).reshape((-1,) + (1,) * (points.ndim - 2))
-    x, y = points[..., 0], points[..., 1]
-    return np.stack([c * x - s * y, s * x + c * y], axis=-1)
+    scene: Scene
+    qpos: np.ndarray
+    mocap_pos: np.ndarray
+    mocap_quat: np.ndarray
+    pad_force: np.ndarray
+    proximal: np.ndarray
+    spool: np.ndarray
+    penetration_mm: np.ndarray
+    indentation_mm: np.ndarray
+    contact_force_n: np.ndarray
+    object_shift_mm: np.ndarray
+    object_yaw_deg: np.ndarray
+    standoff_mm: np.ndarray
+    stops: np.ndarray
+    contacts: list[np.ndarray]
 
 
-def _readings(
+def _near(
+    model: mujoco.MjModel, data: mujoco.MjData, geoms: list[int], others: np.ndarray, within: float
+) -> bool:
+    """Whether any of ``geoms`` lies within ``within`` metres of any of ``others``."""
+    fromto = np.zeros(6)
+    for g in geoms:
+        for o in others:
+            if mujoco.mj_geomDistance(model, data, g, int(o), within, fromto) < within:
+                return True
+    return False
+
+
+def _phi(x: np.ndarray) -> np.ndarray:
+    """Standard normal CDF."""
+    return 0.5 * (1.0 + _erf(x / math.sqrt(2.0)))
+
+
+def _yaw_quat(yaw: np.ndarray) -> np.ndarray:
+    return np.column_stack(
+        [np.cos(yaw / 2), np.zeros_like(yaw), np.zeros_like(yaw), np.sin(yaw / 2)]
+    )
+
+
+def _mount(yaw: float, u: float, v: float, height: float) -> tuple[np.ndarray, np.ndarray]:
+    c, s = math.cos(yaw), math.sin(yaw)
+    pos = np.array([c * u - s * v, s * u + c * v, height]) * _MM
+    return pos, _yaw_quat(np.array([yaw]))[0]
+
+
+def _standoff(
+    scene: Scene,
+    data: mujoco.MjData,
+    state0: np.ndarray,
+    yaw: np.ndarray,
+    heights: np.ndarray,
+    offset_mm: np.ndarray,
+    step_mm: float = 4.0,
+    max_steps: int = 20,
+) -> np.ndarray:
+    """How far (mm) each grasp's open hand must stand back so that it clears the object."""
+    model = scene.model
+    objects = scene.object_geoms
+    out = np.zeros(len(yaw))
+    for i in range(len(yaw)):
+        for k in range(max_steps + 1):
+            mujoco.mj_setState(model, data, state0, _STATE)
+            pos, quat = _mount(
+                float(yaw[i]),
+                -scene.hand.object_distance - k * step_mm - offset_mm[i, 0],
+                -offset_mm[i, 1],
+                float(heights[i]),
+            )
+            data.mocap_pos[scene.mocap_id] = pos
+            data.mocap_quat[scene.mocap_id] = quat
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            geoms = np.array([(c.geom1, c.geom2) for c in data.contact[: data.ncon]]).reshape(-1, 2)
+            obj = np.isin(geoms, objects)
+            hand = np.isin(geoms, scene.hand_geoms)
+            if not ((obj[:, 0] & hand[:, 1]) | (obj[:, 1] & hand[:, 0])).any():
+                out[i] = k * step_mm
+                break
+        else:
+            out[i] = max_steps * step_mm
+    return out
+
+
+def _n_threads() -> int:
+    return max(1, min(os.cpu_count() or 1, 8))
+
+
+def settle_grasps(
+    catalogue: Catalogue,
     hand: Hand,
-    boundaries: np.ndarray,
-    sdfs: Sequence[Any],
-    section_idx: np.ndarray,
-    stiffness: np.ndarray,
-    angle: np.ndarray,
-    centre: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, ClosedPose, np.ndarray, np.ndarray]:
-    """Noise-free readings of one chunk.
+    object_id: Any,
+    height_index: np.ndarray,
+    angle_deg: np.ndarray,
+    offset_mm: np.ndarray,
+    *,
+    n_threads: int | None = None,
+) -> SettledGrasp:
+    """Run grasps of one object and read their settled states.
 
-    Returns encoders (G, F, 2) in degrees, tactile (G, S), the closed pose,
-    the sensor footprint points (G, S, 5, 2) in the hand frame and the
-    object's centre after the palm's push (G, 2).
+    Parameters
+    ----------
+    catalogue : Catalogue
+        A loaded catalogue.
+    hand : Hand
+        The hand.
+    object_id : object
+        The object.
+    height_index : ndarray of int, shape (n,)
+        Height band of each grasp.
+    angle_deg : ndarray, shape (n,)
+        Approach angle of each grasp, with any error added, degrees.
+    offset_mm : ndarray, shape (n, 2)
+        Offset of the object's centre in the hand's (u, v) axes, mm.
+    n_threads : int, optional
+        Threads for the rollout; all cores (at most 8) by default.
+
+    Returns
+    -------
+    SettledGrasp
     """
-    pts = boundaries[section_idx]  # (G, N, 2), object frame
-    cos, sin = np.cos(-angle)[:, None], np.sin(-angle)[:, None]
-    ox, oy = pts[..., 0], pts[..., 1]
-    px = cos * ox - sin * oy + centre[:, 0:1]
-    py = sin * ox + cos * oy + centre[:, 1:2]
-    # The palm stops the approach: an object that would reach behind the palm
-    # (y < 0) is met by the palm and sits further out.
-    push = np.maximum(-np.min(np.where(np.isnan(py), np.inf, py), axis=1), 0.0)
-    py = py + push[:, None]
-    centre = centre + np.column_stack([np.zeros_like(push), push])
-    pose = close_fingers(hand, px, py)
-    sensors = sensor_points(hand, pose)  # (G, S, 5, 2), hand frame
-    local = _rotate(sensors - centre[:, None, None, :], angle)
-    depth = np.zeros(local.shape[:-1])
-    for k in np.unique(section_idx):
-        rows = section_idx == k
-        depth[rows] = -sdfs[k](local[rows])
-    compression = np.clip(depth, 0.0, hand.skin_thickness).mean(axis=-1)
-    modulus = 1.0 / (1.0 / hand.skin_modulus + 1.0 / stiffness)
-    pressure = modulus[:, None] * compression / hand.skin_thickness
-    if hand.sensor_kind == "fsr":
-        tactile = hand.fsr_full_scale * pressure / (pressure + hand.fsr_half_pressure)
+    scene = build_scene(catalogue, object_id, hand)
+    model = scene.model
+    n = len(angle_deg)
+    threads = n_threads or _n_threads()
+    datas = [mujoco.MjData(model) for _ in range(min(threads, max(n, 1)))]
+    data = datas[0]
+
+    # Initial state: the object at rest on the table, fingers splayed open.
+    mujoco.mj_resetData(model, data)
+    open_ = math.radians(hand.open_angle)
+    for adr in scene.proximal_qpos:
+        data.qpos[adr] = -open_
+    if scene.free:
+        data.qpos[2] = 0.0005  # 0.5 mm above the table: it settles in the first steps
+    state0 = np.empty(mujoco.mj_stateSize(model, _STATE))
+    mujoco.mj_getState(model, data, state0, _STATE)
+
+    # The mount, per grasp: turned by -theta about the object's axis, and backed
+    # off in 4 mm steps where the open hand would overlap the object.
+    yaw = -np.radians(angle_deg)
+    heights = np.array([grasp_height(catalogue, int(k), hand) for k in height_index])
+    standoff = _standoff(scene, data, state0, yaw, heights, offset_mm)
+    u = -hand.object_distance - standoff - offset_mm[:, 0]
+    v = -offset_mm[:, 1]
+    c, s = np.cos(yaw), np.sin(yaw)
+    mocap_pos = np.column_stack([c * u - s * v, s * u + c * v, heights]) * _MM
+    mocap_quat = _yaw_quat(yaw)
+
+    n_step = round((hand.close_time + hand.settle_time) / DT)
+    t = np.minimum(np.arange(1, n_step + 1) * DT / hand.close_time, 1.0)
+    closed = np.array(
+        [sum(math.radians(link.range_deg[1]) for link in f.links) for f in hand.fingers]
+    )
+    ctrl = -open_ + t[:, None] * (closed + open_)[None, :]  # (n_step, n_fingers)
+    n_u = model.nu
+    control = np.empty((n, n_step, n_u + 7))
+    control[:, :, :n_u] = ctrl[None]
+    control[:, :, n_u : n_u + 3] = mocap_pos[:, None, :]
+    control[:, :, n_u + 3 :] = mocap_quat[:, None, :]
+
+    state, sensordata = rollout.rollout(
+        model, datas, state0[None], control, control_spec=_CONTROL, nstep=n_step
+    )
+    final = state[:, -1, :]
+    del sensordata
+
+    nq = model.nq
+    qpos = final[:, 1 : 1 + nq]
+    penetration = np.zeros(n)
+    indentation = np.zeros(n)
+    contact_force = np.zeros(n)
+    pad_force = np.zeros((n, hand.n_pads))
+    stops = np.empty((n, len(hand.fingers)), dtype=object)
+    contacts: list[np.ndarray] = []
+    object_geoms = set(scene.object_geoms.tolist())
+    table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
+    # Each finger geom: its finger, its body, and its link's pads (first index, centres in m).
+    link_of_geom: dict[int, tuple[int, int, int, np.ndarray]] = {}
+    first = 0
+    for k, f in enumerate(hand.fingers):
+        for j, link in enumerate(f.links):
+            body = model.body(f"{f.name}_l{j}").id
+            for g in np.flatnonzero(model.geom_bodyid == body):
+                link_of_geom[int(g)] = (k, body, first, np.asarray(link.sensors) * _MM)
+            first += len(link.sensors)
+    finger_geoms = [
+        [g for g, (k2, *_rest) in link_of_geom.items() if k2 == k] for k in range(len(hand.fingers))
+    ]
+    half_pad = hand.pad_length / 2 * _MM
+    sigma = hand.spread * _MM
+    hand_geoms = set(scene.hand_geoms.tolist())
+    act_force = np.empty((n, len(hand.fingers)))
+    wrench = np.zeros(6)
+    for i in range(n):
+        mujoco.mj_setState(model, data, final[i], _STATE)
+        data.mocap_pos[scene.mocap_id] = mocap_pos[i]
+        data.mocap_quat[scene.mocap_id] = mocap_quat[i]
+        data.ctrl[:] = ctrl[-1]
+        mujoco.mj_forward(model, data)
+        touching = np.zeros(len(hand.fingers), dtype=bool)
+        pts = []
+        deepest, depth_force, total_force = 0.0, 0.0, 0.0
+        for c_index, con in enumerate(data.contact[: data.ncon]):
+            g1, g2 = int(con.geom1), int(con.geom2)
+            for a, b in ((g1, g2), (g2, g1)):
+                if a in table and b in link_of_geom:
+                    touching[link_of_geom[b][0]] = True
+            if g1 in object_geoms and g2 in hand_geoms:
+                finger_geom = g2
+            elif g2 in object_geoms and g1 in hand_geoms:
+                finger_geom = g1
+            else:
+                continue
+            if finger_geom in link_of_geom:
+                touching[link_of_geom[finger_geom][0]] = True
+            if con.efc_address < 0:
+                continue
+            mujoco.mj_contactForce(model, data, c_index, wrench)
+            normal = float(wrench[0])
+            deepest = max(deepest, -float(con.dist))
+            depth_force += normal * max(-float(con.dist), 0.0)
+            total_force += normal
+            pts.append(np.asarray(con.pos) / _MM)
+            if finger_geom not in link_of_geom:
+                continue
+            _, body, start, centres = link_of_geom[finger_geom]
+            along = (np.asarray(con.pos) - data.xpos[body]) @ data.xmat[body].reshape(3, 3)[:, 0]
+            # The pad rubber spreads a point load along the link (Gaussian, sigma = spread):
+            # each pad reads the share of it that falls on its footprint.
+            share = _phi((centres + half_pad - along) / sigma) - _phi(
+                (centres - half_pad - along) / sigma
+            )
+            pad_force[i, start : start + len(centres)] += normal * share
+        penetration[i] = deepest / _MM
+        indentation[i] = depth_force / total_force / _MM if total_force > 0 else 0.0
+        contact_force[i] = total_force
+        contacts.append(np.array(pts).reshape(-1, 3))
+        act_force[i] = data.actuator_force[scene.actuator_ids]
+        for k in np.flatnonzero(~touching):
+            touching[k] = _near(model, data, finger_geoms[k], scene.object_geoms, 0.5 * _MM)
+        for k, f in enumerate(hand.fingers):
+            at_limit = any(
+                data.qpos[adr]
+                >= model.jnt_range[model.joint(f"{f.name}_j{j}").id][1] - math.radians(1.0)
+                for j, adr in enumerate(scene.joint_qpos[k])
+            )
+            if touching[k] and act_force[i, k] >= 0.95 * hand.torque_limit:
+                stops[i, k] = "torque"
+            elif at_limit:
+                stops[i, k] = "joint_limit"
+            else:
+                stops[i, k] = "stall"
+
+    proximal = np.degrees(qpos[:, scene.proximal_qpos])
+    spool = np.degrees(np.stack([qpos[:, adr].sum(axis=1) for adr in scene.joint_qpos], axis=1))
+    if scene.free:
+        shift = np.hypot(qpos[:, 0], qpos[:, 1]) / _MM
+        w, z = qpos[:, 3], qpos[:, 6]
+        yaw_change = np.degrees(2 * np.arctan2(z, w))
+        yaw_change = (yaw_change + 180.0) % 360.0 - 180.0
     else:
-        tactile = pressure
-    angles = np.degrees(np.stack([pose.proximal, pose.proximal + pose.distal], axis=-1))
-    return angles, tactile, pose, sensors, centre
+        shift = np.zeros(n)
+        yaw_change = np.zeros(n)
+    return SettledGrasp(
+        scene=scene,
+        qpos=qpos,
+        mocap_pos=mocap_pos,
+        mocap_quat=mocap_quat,
+        pad_force=pad_force,
+        proximal=proximal,
+        spool=spool,
+        penetration_mm=penetration,
+        indentation_mm=indentation,
+        contact_force_n=contact_force,
+        object_shift_mm=shift,
+        object_yaw_deg=yaw_change,
+        standoff_mm=standoff,
+        stops=stops,
+        contacts=contacts,
+    )
 
 
 def simulate_grasps(
@@ -127,8 +378,12 @@ def simulate_grasps(
     repeats: int = 1,
     noise: Noise | None = None,
     seed: int | np.random.Generator | None = 0,
-) -> pd.DataFrame:
-    """Simulate every (object, pose, repeat) grasp of a batch.
+    with_diagnostics: bool = False,
+    n_threads: int | None = None,
+    progress: bool = False,
+    cache: bool = True,
+) -> pd.DataFrame | tuple[pd.DataFrame, pd.DataFrame]:
+    """Simulate every (object, pose, repeat) grasp of a batch in MuJoCo.
 
     Parameters
     ----------
@@ -146,10 +401,25 @@ def simulate_grasps(
         Uncertainty; none by default.
     seed : int or numpy.random.Generator, default=0
         Source of all randomness.
+    with_diagnostics : bool, default=False
+        Also return the physical diagnostics of each grasp, row by row: the
+        object's settled displacement (``object_shift_mm``) and yaw change
+        (``object_yaw_deg``), the deepest penetration (``penetration_mm``) and
+        what stopped each finger (``<finger>_stop``, one of :data:`STOPS`), the
+        force-weighted indentation (``indentation_mm``), the summed normal force
+        (``contact_force_n``) and how far the hand stood back to clear the object
+        (``standoff_mm``).
+    n_threads : int, optional
+        Threads for the rollouts; all cores (at most 8) by default.
+    progress : bool, default=False
+        Show a progress bar over objects.
+    cache : bool, default=True
+        Reuse (and store) the result in the folder named by ``HAPNB_SIM_CACHE``
+        when it is set and ``seed`` is an int (see :mod:`hapnb.sim.cache`).
 
     Returns
     -------
-    DataFrame
+    DataFrame, or (DataFrame, DataFrame) with ``with_diagnostics``
         One row per grasp (see :mod:`hapnb.schema`), ordered by object, pose, trial.
 
     Raises
@@ -164,61 +434,91 @@ def simulate_grasps(
     >>> frame[["object", "pose", "trial"]].to_numpy().tolist()
     [[11, 1, 0]]
     """
+    from .defaults import FSR_GAIN_SEED, FSR_MODEL, TAKKTILE_MODEL  # noqa: PLC0415 (a cycle)
+
     cat = load_catalogue(catalogue)
     the_hand = get_hand(hand)
     noise = Noise() if noise is None else noise
     if not isinstance(noise, Noise):
         raise TypeError(f"noise must be a hapnb.sim.Noise; got {type(noise).__name__}")
-    if int(repeats) != repeats or repeats < 1:
+    if isinstance(repeats, bool) or not isinstance(repeats, int | np.integer) or repeats < 1:
         raise ValueError(f"repeats must be a whole number >= 1; got {repeats!r}")
+    if seed is not None and not isinstance(seed, np.random.Generator | int | np.integer):
+        raise TypeError(f"seed must be an int or a numpy Generator; got {type(seed).__name__}")
+    if isinstance(seed, int | np.integer) and seed < 0:
+        raise ValueError(f"seed must be >= 0; got {seed!r}")
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     chosen_objects = [cat.object(o) for o in (cat.object_ids if objects is None else objects)]
     chosen_poses = [cat.pose(p) for p in ([p.id for p in cat.poses] if poses is None else poses)]
     if not chosen_objects or not chosen_poses:
         raise ValueError("nothing to simulate: the object or pose list is empty")
 
-    # One stacked table of all sections in the batch.
-    sections, section_of = [], {}
-    for obj in chosen_objects:
-        for sec in obj.sections:
-            if sec.spec not in section_of:
-                section_of[sec.spec] = len(sections)
-                sections.append(sec)
-    n_b = max((len(s.boundary) for s in sections), default=0) or 1
-    boundaries = np.full((len(sections), n_b, 2), np.nan)
-    for k, sec in enumerate(sections):
-        if not sec.is_empty:
-            boundaries[k, : len(sec.boundary)] = sec.boundary
-    sdfs = [s.sdf for s in sections]
+    folder = _cache.cache_dir() if cache and not isinstance(seed, np.random.Generator) else None
+    key = None
+    if folder is not None:
+        key = _cache.cache_key(
+            cat,
+            the_hand,
+            objects=[str(o.id) for o in chosen_objects],
+            poses=[p.id for p in chosen_poses],
+            repeats=int(repeats),
+            noise=noise,
+            seed=seed,
+            with_diagnostics=with_diagnostics,
+        )
+        hit = _cache.load(folder, key)
+        if hit is not None:
+            return hit
 
     rows = [(o, p, t) for o in chosen_objects for p in chosen_poses for t in range(int(repeats))]
     n = len(rows)
-    section_idx = np.array([section_of[o.sections[p.height_index].spec] for o, p, _ in rows])
-    stiffness = np.array([o.stiffness[p.height_index] for o, p, _ in rows])
-    nominal = np.radians([p.angle for _, p, _ in rows])
-
     # Randomness, in a fixed order, whatever the levels are.
     orient = rng.uniform(-1.0, 1.0, n) * noise.orientation_error
     offset = rng.uniform(-1.0, 1.0, (n, 2)) * noise.position_offset
     jit_a = rng.standard_normal(n) * noise.jitter_angle
     jit_p = rng.standard_normal((n, 2)) * noise.jitter_position
-    angle = nominal + np.radians(orient + jit_a)
-    centre = np.column_stack([np.zeros(n), np.full(n, the_hand.palm_distance)]) + offset + jit_p
-    if the_hand.gravity_sag:
-        centre += _rotate(np.tile([0.0, the_hand.gravity_sag], (n, 1))[:, None, :], -angle)[:, 0]
+    angle = np.array([p.angle for _, p, _ in rows]) + orient + jit_a
+    shift = offset + jit_p
+    height_index = np.array([p.height_index for _, p, _ in rows])
 
     n_f = len(the_hand.fingers)
+    force = np.empty((n, the_hand.n_pads))
     encoders = np.empty((n, n_f, 2))
-    tactile = np.empty(
-        (n, sum(len(f.proximal_sensors) + len(f.distal_sensors) for f in the_hand.fingers))
-    )
-    for start in range(0, n, _CHUNK):
-        sl = slice(start, start + _CHUNK)
-        encoders[sl], tactile[sl], _, _, _ = _readings(
-            the_hand, boundaries, sdfs, section_idx[sl], stiffness[sl], angle[sl], centre[sl]
+    diag: dict[str, np.ndarray] = {
+        "object_shift_mm": np.empty(n),
+        "object_yaw_deg": np.empty(n),
+        "penetration_mm": np.empty(n),
+        "indentation_mm": np.empty(n),
+        "contact_force_n": np.empty(n),
+        "standoff_mm": np.empty(n),
+    }
+    stops = np.empty((n, n_f), dtype=object)
+    obj_index = np.array([chosen_objects.index(o) for o, _, _ in rows])
+    for k, obj in enumerate(tqdm(chosen_objects, desc="grasps by object", disable=not progress)):
+        sel = np.flatnonzero(obj_index == k)
+        settled = settle_grasps(
+            cat, the_hand, obj.id, height_index[sel], angle[sel], shift[sel], n_threads=n_threads
         )
-    tactile = tactile + rng.standard_normal(tactile.shape) * noise.sensor_noise
-    encoders = encoders + rng.standard_normal(encoders.shape) * noise.encoder_noise
+        force[sel] = settled.pad_force
+        encoders[sel, :, 0] = settled.proximal
+        encoders[sel, :, 1] = settled.spool
+        diag["object_shift_mm"][sel] = settled.object_shift_mm
+        diag["object_yaw_deg"][sel] = settled.object_yaw_deg
+        diag["penetration_mm"][sel] = settled.penetration_mm
+        diag["indentation_mm"][sel] = settled.indentation_mm
+        diag["contact_force_n"][sel] = settled.contact_force_n
+        diag["standoff_mm"][sel] = settled.standoff_mm
+        stops[sel] = settled.stops
+
+    tactile_noise = rng.standard_normal(force.shape) * noise.sensor_noise
+    encoder_noise = rng.standard_normal(encoders.shape) * noise.encoder_noise
+    area = the_hand.pad_length * the_hand.width * _MM**2
+    if the_hand.sensor_kind == "takktile":
+        tactile = TAKKTILE_MODEL.read(force, area, tactile_noise)
+    else:
+        gains = FSR_MODEL.gains(the_hand.n_pads, FSR_GAIN_SEED)
+        tactile = FSR_MODEL.read(force, gains[None, :], tactile_noise)
+    encoders = np.round((encoders + encoder_noise) / 0.1) * 0.1
 
     columns: dict[str, Any] = {
         "object": [o.id for o, _, _ in rows],
@@ -228,97 +528,22 @@ def simulate_grasps(
         "trial": [t for _, _, t in rows],
     }
     col = 0
+    tag = "p" if the_hand.sensor_kind == "takktile" else "s"
     for k, f in enumerate(the_hand.fingers):
         if the_hand.encoders:
             columns[f"{f.name}_proximal_angle"] = encoders[:, k, 0]
             columns[f"{f.name}_spool_angle"] = encoders[:, k, 1]
-        n_s = len(f.proximal_sensors) + len(f.distal_sensors)
-        tag = "p" if the_hand.sensor_kind == "pressure" else "s"
-        names = [f"{f.name}_proximal_{tag}{i + 1}" for i in range(len(f.proximal_sensors))] + [
-            f"{f.name}_distal_{tag}{i + 1}" for i in range(len(f.distal_sensors))
-        ]
-        for j, name in enumerate(names):
-            columns[name] = tactile[:, col + j]
-        col += n_s
-    return pd.DataFrame(columns)
-
-
-@dataclass(frozen=True)
-class GraspGeometry:
-    """Everything about one simulated grasp that a drawing needs (hand frame, mm).
-
-    Attributes
-    ----------
-    sdf : callable
-        The section's SDF in the hand frame.
-    pose : ClosedPose
-        The closed fingers (one grasp).
-    sensors : ndarray of shape (n_sensors, 5, 2)
-        Sensor footprints.
-    tactile : ndarray of shape (n_sensors,)
-        Noise-free readings.
-    encoders : ndarray of shape (n_fingers, 2)
-        Proximal and spool angles, degrees.
-    hand : Hand
-        The hand.
-    """
-
-    sdf: Any
-    pose: ClosedPose
-    sensors: np.ndarray
-    tactile: np.ndarray
-    encoders: np.ndarray
-    hand: Hand
-
-
-def grasp_geometry(
-    catalogue: str | Catalogue,
-    hand: str | Hand,
-    object_id: Any,
-    pose_id: Any,
-    *,
-    angle_error: float = 0.0,
-) -> GraspGeometry:
-    """The closed hand, sensors and readings of one noise-free grasp, for drawing.
-
-    Parameters
-    ----------
-    catalogue, hand
-        As for :func:`simulate_grasps`.
-    object_id, pose_id
-        The grasp.
-    angle_error : float, default=0
-        An orientation error to apply, degrees.
-
-    Returns
-    -------
-    GraspGeometry
-    """
-    cat = load_catalogue(catalogue)
-    the_hand = get_hand(hand)
-    obj, pose = cat.object(object_id), cat.pose(pose_id)
-    section = obj.sections[pose.height_index]
-    n_b = max(len(section.boundary), 1)
-    boundary = np.full((1, n_b, 2), np.nan)
-    if not section.is_empty:
-        boundary[0] = section.boundary
-    angle = np.radians([pose.angle + angle_error])
-    centre = np.array([[0.0, the_hand.palm_distance]])
-    if the_hand.gravity_sag:
-        centre += _rotate(np.array([[[0.0, the_hand.gravity_sag]]]), -angle)[:, 0]
-    enc, tac, closed, sensors, centre = _readings(
-        the_hand,
-        boundary,
-        [section.sdf],
-        np.zeros(1, dtype=int),
-        np.array([obj.stiffness[pose.height_index]]),
-        angle,
-        centre,
-    )
-
-    def hand_sdf(p: np.ndarray) -> np.ndarray:
-        flat = p.reshape(1, -1, 2)
-        local = _rotate(flat - centre[:, None, :], angle)
-        return section.sdf(local).reshape(p.shape[:-1])
-
-    return GraspGeometry(hand_sdf, closed, sensors[0], tac[0], enc[0], the_hand)
+        for link_index, link in enumerate(f.links):
+            first = sum(len(lk.sensors) for lk in f.links[:link_index] if lk.tag == link.tag)
+            for i in range(len(link.sensors)):
+                columns[f"{f.name}_{link.tag}_{tag}{first + i + 1}"] = tactile[:, col]
+                col += 1
+    frame = pd.DataFrame(columns)
+    result: pd.DataFrame | tuple[pd.DataFrame, pd.DataFrame] = frame
+    if with_diagnostics:
+        for k, f in enumerate(the_hand.fingers):
+            diag[f"{f.name}_stop"] = stops[:, k]
+        result = (frame, pd.DataFrame(diag, index=frame.index))
+    if folder is not None and key is not None:
+        _cache.store(folder, key, result)
+    return result

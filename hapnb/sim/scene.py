@@ -37,8 +37,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from ..catalogue import Catalogue, CatalogueObject
-from ..convex import Circle
+from .catalogue import Catalogue, CatalogueObject
+from .convex import Circle
 from .hands import Hand
 
 __all__ = [

@@ -1,0 +1,115 @@
+"""Simulated datasets cached on disk, keyed by everything that determines them.
+
+A simulated dataset is a pure function of the catalogue (its poses, sections and
+materials), the
+hand (its parameters), the poses, objects and repeats, the noise, the seed,
+the simulator's own source code and the MuJoCo version. :func:`cache_key`
+hashes all of them; :func:`load` and :func:`store` read and write one pickle
+per key in a cache folder. :func:`hapnb.sim.simulate_grasps` uses the folder
+named by the environment variable ``HAPNB_SIM_CACHE`` when it is set (``nox -s
+reproduce`` sets it to ``data/interim/sim-cache``), so a second run reuses
+every dataset; a generator seed is never cached, since it has no stable key.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pickle
+import tempfile
+from dataclasses import asdict
+from functools import lru_cache
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import mujoco
+
+from .catalogue import CATALOGUES, Catalogue
+from .hands import Hand
+from .noise import Noise
+
+__all__ = ["ENV_VAR", "cache_dir", "cache_key", "load", "store"]
+
+#: Environment variable naming the cache folder.
+ENV_VAR = "HAPNB_SIM_CACHE"
+
+
+@lru_cache(maxsize=1)
+def _source_digest() -> str:
+    digest = hashlib.sha256()
+    package = resources.files("hapnb.sim")
+    for name in sorted(p.name for p in package.iterdir() if p.name.endswith((".py", ".toml"))):
+        digest.update(name.encode())
+        digest.update(package.joinpath(name).read_bytes())
+    for name in sorted(CATALOGUES.values()):
+        digest.update(package.joinpath("catalogues", name).read_bytes())
+    return digest.hexdigest()
+
+
+def cache_dir() -> Path | None:
+    """The cache folder named by ``HAPNB_SIM_CACHE``, or None."""
+    value = os.environ.get(ENV_VAR)
+    return Path(value) if value else None
+
+
+def _describe(catalogue: Catalogue) -> list[Any]:
+    return [
+        catalogue.name,
+        catalogue.band,
+        catalogue.mount,
+        [asdict(p) for p in catalogue.poses],
+        [
+            [str(o.id), [s.spec for s in o.sections], [asdict(m) for m in o.materials]]
+            for o in catalogue.objects
+        ],
+    ]
+
+
+def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
+    """A hex digest of every input of a simulated dataset.
+
+    Parameters
+    ----------
+    catalogue : Catalogue
+        The loaded catalogue (its poses, sections and materials enter the key).
+    hand : Hand
+        The hand.
+    **inputs
+        Poses, objects, repeats, noise (a :class:`Noise`), seed and flags.
+    """
+    payload = {
+        "catalogue": _describe(catalogue),
+        "hand": repr(hand),
+        "mujoco": mujoco.__version__,
+        "source": _source_digest(),
+        **{k: (asdict(v) if isinstance(v, Noise) else v) for k, v in inputs.items()},
+    }
+    text = json.dumps(payload, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def load(folder: Path, key: str) -> Any | None:
+    """The cached value for ``key``, or None."""
+    path = folder / f"{key}.pkl"
+    if not path.is_file():
+        return None
+    with path.open("rb") as handle:
+        return pickle.load(handle)
+
+
+def store(folder: Path, key: str, value: Any) -> Path:
+    """Write ``value`` for ``key`` atomically, readable by others (mode 0644)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    dest = folder / f"{key}.pkl"
+    fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            pickle.dump(value, handle, protocol=pickle.HIGHEST_PROTOCOL)
+        Path(tmp).chmod(0o644)
+        Path(tmp).replace(dest)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return dest

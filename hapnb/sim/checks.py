@@ -1,0 +1,87 @@
+"""The physics checks the reports print, computed from a dataset and its diagnostics."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pandas as pd
+
+from .catalogue import Catalogue, load_catalogue
+
+__all__ = ["RIGID_KPA", "material_response", "physics_checks"]
+
+#: Materials at least this stiff (kPa) count as rigid: glass, ceramic, metal, hard plastic, steel.
+RIGID_KPA = 2.0e4
+#: An object counts as moved when it slid further than this (mm) or turned more than
+#: ``MOVED_DEG`` degrees while the fingers closed.
+MOVED_MM = 1.0
+MOVED_DEG = 2.0
+
+
+def _material_of_rows(frame: pd.DataFrame, catalogue: Catalogue) -> pd.DataFrame:
+    rows = []
+    for o, p in zip(frame["object"], frame["pose"], strict=True):
+        m = catalogue.object(o).materials[catalogue.pose(p).height_index]
+        rows.append((m.name, m.stiffness))
+    return pd.DataFrame(rows, columns=["material", "stiffness_kpa"], index=frame.index)
+
+
+def physics_checks(
+    frame: pd.DataFrame, diagnostics: pd.DataFrame, catalogue: str | Catalogue
+) -> dict[str, Any]:
+    """Penetration, movement and finger stops over a noise-free dataset.
+
+    Returns
+    -------
+    dict
+        ``n_grasps``; ``deepest_rigid_mm`` and ``deepest_soft_mm`` (hand-object
+        interpenetration on rigid and soft material); ``moved_share`` (objects
+        that slid over 1 mm or turned over 2 degrees), ``mean_shift_mm``;
+        ``standoff_share`` (grasps where the open hand had to stand back to clear
+        the object); ``stops`` (finger stops by kind) and ``stall_share``.
+    """
+    cat = load_catalogue(catalogue)
+    mats = _material_of_rows(frame, cat)
+    rigid = mats["stiffness_kpa"] >= RIGID_KPA
+    pen = diagnostics["penetration_mm"]
+    stops = pd.concat([diagnostics[c] for c in diagnostics.columns if c.endswith("_stop")])
+    moved = (diagnostics["object_shift_mm"] > MOVED_MM) | (
+        diagnostics["object_yaw_deg"].abs() > MOVED_DEG
+    )
+    counts = stops.value_counts()
+    return {
+        "n_grasps": len(frame),
+        "deepest_rigid_mm": float(pen[rigid].max()) if rigid.any() else 0.0,
+        "deepest_soft_mm": float(pen[~rigid].max()) if (~rigid).any() else 0.0,
+        "moved_share": float(moved.mean()),
+        "mean_shift_mm": float(diagnostics["object_shift_mm"].mean()),
+        "standoff_share": float((diagnostics["standoff_mm"] > 0).mean()),
+        "stops": {k: int(counts.get(k, 0)) for k in ("torque", "joint_limit", "stall")},
+        "stall_share": float(counts.get("stall", 0) / len(stops)),
+    }
+
+
+def material_response(
+    frame: pd.DataFrame, diagnostics: pd.DataFrame, catalogue: str | Catalogue
+) -> pd.DataFrame:
+    """Force over indentation by material, beside the catalogue's stiffness.
+
+    Over grasps with contact: the mean summed normal force (N), the mean
+    force-weighted indentation (mm) and their ratio (N/mm).
+    """
+    cat = load_catalogue(catalogue)
+    mats = _material_of_rows(frame, cat)
+    touched = diagnostics["contact_force_n"] > 0
+    table = (
+        pd.concat([mats, diagnostics[["contact_force_n", "indentation_mm"]]], axis=1)[touched]
+        .groupby(["material", "stiffness_kpa"], as_index=False)
+        .agg(
+            grasps=("contact_force_n", "size"),
+            force_n=("contact_force_n", "mean"),
+            indentation_mm=("indentation_mm", "mean"),
+        )
+    )
+    table["force_per_mm"] = table["force_n"] / table["indentation_mm"].where(
+        table["indentation_mm"] > 0
+    )
+    return table.sort_values("stiffness_kpa").reset_index(drop=True)

@@ -1,0 +1,53 @@
+"""The uncertainty of a simulated grasp, all of it explicit."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+__all__ = ["Noise"]
+
+
+@dataclass(frozen=True)
+class Noise:
+    """Uncertainty of a simulated grasp. All zero by default (exact, repeatable grasps).
+
+    Attributes
+    ----------
+    orientation_error : float
+        Half-width of a uniform rotation of the object about its vertical axis
+        relative to the hand, drawn per grasp, degrees (the paper's Scenario 2 uses 20).
+    position_offset : float
+        Half-width of a uniform offset of the object's centre along each hand
+        axis, mm.
+    sensor_noise : float
+        Standard deviation of Gaussian noise on every tactile reading, in the
+        sensor's units (kPa, or FSR counts), before the sensor's quantisation and
+        clipping to its range.
+    encoder_noise : float
+        Standard deviation of Gaussian noise on the joint encoders, degrees.
+    jitter_angle : float
+        Standard deviation of the repeat-to-repeat change of approach angle, degrees.
+    jitter_position : float
+        Standard deviation of the repeat-to-repeat change of position, mm.
+    """
+
+    orientation_error: float = 0.0
+    position_offset: float = 0.0
+    sensor_noise: float = 0.0
+    encoder_noise: float = 0.0
+    jitter_angle: float = 0.0
+    jitter_position: float = 0.0
+
+    def __post_init__(self) -> None:
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, int | float)
+                or not math.isfinite(value)
+                or value < 0
+            ):
+                raise ValueError(
+                    f"noise level {f.name} must be a finite number >= 0; got {value!r}"
+                )
