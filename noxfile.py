@@ -13,6 +13,8 @@ nox -s benchmark      # speed comparisons, printed side by side
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import nox
 
 nox.needs_version = ">=2025.2.9"
@@ -31,7 +33,11 @@ def _install(session: nox.Session, *groups: str) -> None:
 def reproduce(session: nox.Session) -> None:
     """Run every notebook through papermill, write results and figures, build the PDFs."""
     _install(session, "notebooks", "report")
-    session.run("python", "-m", "hapnb.pipeline", *session.posargs)
+    # Simulated datasets are cached by a hash of all their inputs (hapnb.sim.cache).
+    cache = Path(__file__).parent / "data" / "interim" / "sim-cache"
+    session.run(
+        "python", "-m", "hapnb.pipeline", *session.posargs, env={"HAPNB_SIM_CACHE": str(cache)}
+    )
 
 
 @nox.session
