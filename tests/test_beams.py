@@ -11,7 +11,6 @@ from hapnb.beams import (
     identify_beam,
     information_per_shift,
     rotational_period,
-    single_glance_accuracy,
     threshold_sweep,
     train_forest,
     tree_votes,
