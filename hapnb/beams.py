@@ -526,33 +526,54 @@ def calibrate_noise_scale(
     iterations: int = 8,
     progress: bool = True,
 ) -> tuple[float, pd.DataFrame]:
-    """Find, once, the scale of ``base`` at which the 207-class accuracy meets a target.
+    """Find, once, the largest scale of ``base`` whose 207-class accuracy meets a target.
 
-    Bisection on the scale in [0, 1] (accuracy falls as noise grows), each step
-    building the dataset and training the forest with the same seed. This is
-    the one calibration the beam study allows (against the paper's 88.4 %);
-    every other number is then a prediction.
+    Every step builds the dataset and trains the forest with the same seed, so a
+    scale's accuracy is a deterministic function of the scale. Scale 0 (no
+    noise) is evaluated first: if even it misses the target, the target is out
+    of reach and 0 is returned. Otherwise scale 1 is tried, then bisection on
+    [0, 1] (accuracy falls as noise grows). The returned scale is always one that
+    was evaluated, the largest that met the target (or 0), and its accuracy is
+    in ``steps``. This is the one calibration the beam study allows (against the
+    paper's 88.4 %); every other number is then a prediction.
 
     Returns
     -------
     scale : float
-        The calibrated scale (the last step's midpoint).
+        The calibrated scale, one of ``steps["scale"]``.
     steps : DataFrame
-        ``scale``, ``accuracy_207`` and ``accuracy_324`` of every step.
+        ``scale``, ``accuracy_207``, ``accuracy_324`` and ``meets_target`` of every
+        evaluated scale, in the order evaluated.
     """
-    lo, hi = 0.0, 1.0
-    steps = []
-    for _ in tqdm(range(iterations), desc="calibrating noise", disable=not progress):
-        mid = (lo + hi) / 2
-        data = build_beam_dataset(scaled_noise(base, mid), seed=seed)
+    steps: list[dict[str, Any]] = []
+
+    def evaluate(scale: float) -> bool:
+        data = build_beam_dataset(scaled_noise(base, scale), seed=seed)
         forest, _, test = train_forest(data, seed=seed)
         acc = single_glance_accuracy(data, forest, test)
-        steps.append({"scale": mid, **acc})
-        if acc["accuracy_207"] >= target_accuracy_207:
-            lo = mid
-        else:
-            hi = mid
-    return (lo + hi) / 2, pd.DataFrame(steps)
+        meets = acc["accuracy_207"] >= target_accuracy_207
+        steps.append({"scale": scale, **acc, "meets_target": meets})
+        return meets
+
+    bar = tqdm(total=iterations + 2, desc="calibrating noise", disable=not progress)
+    try:
+        bar.update()
+        if not evaluate(0.0):
+            return 0.0, pd.DataFrame(steps)
+        bar.update()
+        if evaluate(1.0):
+            return 1.0, pd.DataFrame(steps)
+        lo, hi = 0.0, 1.0
+        for _ in range(iterations):
+            bar.update()
+            mid = (lo + hi) / 2
+            if evaluate(mid):
+                lo = mid
+            else:
+                hi = mid
+    finally:
+        bar.close()
+    return lo, pd.DataFrame(steps)
 
 
 def held_out_glances(

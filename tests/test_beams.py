@@ -206,3 +206,39 @@ def test_unknown_glance_is_named(exact):
     _, glance_votes, _ = held_out_glances(data, forest, test)
     with pytest.raises(ValueError, match="no test grasp of beam 'X9' at AoA 0"):
         glance_votes("X9", 0)
+
+
+def _fake_accuracy(monkeypatch, curve):
+    import hapnb.beams as beams_module
+
+    monkeypatch.setattr(beams_module, "build_beam_dataset", lambda noise, seed: noise)
+    monkeypatch.setattr(beams_module, "train_forest", lambda data, seed: (data, None, None))
+    monkeypatch.setattr(
+        beams_module,
+        "single_glance_accuracy",
+        lambda data, forest, test: {"accuracy_207": curve(data.sensor_noise), "accuracy_324": 0.0},
+    )
+
+
+def test_calibration_returns_an_evaluated_scale_that_meets_the_target(monkeypatch):
+    # Accuracy falls linearly from 0.9 (no noise) to 0.4 (full noise): 0.8 is met up to 0.2.
+    from hapnb.beams import calibrate_noise_scale
+
+    _fake_accuracy(monkeypatch, lambda sigma: 0.9 - 0.5 * sigma / 10.0)
+    scale, steps = calibrate_noise_scale(
+        Noise(sensor_noise=10.0), 0.8, iterations=8, progress=False
+    )
+    assert scale in set(steps["scale"])
+    row = steps[steps["scale"] == scale].iloc[0]
+    assert row["accuracy_207"] >= 0.8
+    assert 0.2 - 1 / 2**8 <= scale <= 0.2
+
+
+def test_calibration_says_when_no_scale_reaches_the_target(monkeypatch):
+    from hapnb.beams import calibrate_noise_scale
+
+    _fake_accuracy(monkeypatch, lambda sigma: 0.7 - 0.01 * sigma)
+    scale, steps = calibrate_noise_scale(Noise(sensor_noise=10.0), 0.8, progress=False)
+    assert scale == 0.0
+    assert list(steps["scale"]) == [0.0]
+    assert not steps["meets_target"].any()
