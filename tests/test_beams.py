@@ -211,12 +211,12 @@ def test_unknown_glance_is_named(exact):
 def _fake_accuracy(monkeypatch, curve):
     import hapnb.beams as beams_module
 
-    monkeypatch.setattr(beams_module, "build_beam_dataset", lambda noise, seed: noise)
-    monkeypatch.setattr(beams_module, "train_forest", lambda data, seed: (data, None, None))
+    monkeypatch.setattr(beams_module, "build_beam_dataset", lambda noise, **_: noise)
+    monkeypatch.setattr(beams_module, "train_forest", lambda data, **_: (data, None, None))
     monkeypatch.setattr(
         beams_module,
         "single_glance_accuracy",
-        lambda data, forest, test: {"accuracy_207": curve(data.sensor_noise), "accuracy_324": 0.0},
+        lambda data, *_: {"accuracy_207": curve(data.sensor_noise), "accuracy_324": 0.0},
     )
 
 
