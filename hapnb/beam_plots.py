@@ -3,18 +3,30 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.patches import Rectangle
 
+from .beam_confusions import CAUSES
 from .beams import AOA_STEP, BeamDataset, BeamRun
 
 __all__ = ["plot_case_study", "plot_confusion"]
 
-_SOURCE = "Data: hapnb simulator (not the paper's measurements)"
+_SOURCE = "Data: hapnb MuJoCo simulator (not the paper's measurements)"
 
 
-def plot_confusion(confusion: np.ndarray, data: BeamDataset, *, title: str) -> Figure:
+def plot_confusion(
+    confusion: np.ndarray,
+    data: BeamDataset,
+    *,
+    title: str,
+    causes: pd.DataFrame | None = None,
+) -> Figure:
     """The 324 x 324 confusion matrix, beams blocked, symmetric-repeat cells outlined in red.
+
+    With ``causes`` (:func:`hapnb.beam_confusions.confusion_causes`) each confused cell is
+    filled with the colour of its cause, as in the paper's Fig. 5: red a symmetric repeat,
+    green insufficient contact, blue a portion shared with another member.
 
     Parameters
     ----------
@@ -24,6 +36,8 @@ def plot_confusion(confusion: np.ndarray, data: BeamDataset, *, title: str) -> F
         For the labels and symmetries.
     title : str
         Title.
+    causes : DataFrame, optional
+        The cause of each confusion.
 
     Returns
     -------
@@ -63,6 +77,13 @@ def plot_confusion(confusion: np.ndarray, data: BeamDataset, *, title: str) -> F
                             lw=0.3,
                         )
                     )
+    if causes is not None and len(causes):
+        index = {label: i for i, label in enumerate(data.labels)}
+        for _, row in causes.iterrows():
+            i, j = index[row["true"]], index[row["predicted"]]
+            ax.add_patch(
+                Rectangle((j - 1.5, i - 1.5), 3, 3, color=CAUSES[row["cause"]], alpha=0.8, lw=0)
+            )
     centres = [k * per_beam + per_beam / 2 for k in range(len(data.beams))]
     ax.set_xticks(centres, [str(b) for b in data.beams], rotation=90, fontsize=7)
     ax.set_yticks(centres, [str(b) for b in data.beams], fontsize=7)
@@ -72,8 +93,9 @@ def plot_confusion(confusion: np.ndarray, data: BeamDataset, *, title: str) -> F
     fig.text(
         0.01,
         0.003,
-        _SOURCE + "; black: a test grasp predicted there; red outlines: "
-        "repeated AoAs of symmetric beams",
+        _SOURCE + "; black: a test grasp predicted there; red outlines: repeated AoAs of "
+        "symmetric beams; filled: confusions by cause (red symmetric repeat, green "
+        "insufficient contact, blue shared portion)",
         fontsize=7,
         color="0.35",
     )

@@ -12,6 +12,9 @@
 #let t2 = csv("results/table2_threshold_sweep.csv", row-type: dictionary)
 #let cs = json("results/beams_case_studies.json")
 #let paper2 = csv("../data/external/beams_table2_printed.csv", row-type: dictionary)
+#let cc = json("results/beams_confusion_causes.json")
+#let chk = json("results/sim_physics_checks.json").at("beams-table1")
+#let planar = toml("planar_model_results.toml")
 #let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
 #let r2(x) = str(calc.round(x, digits: 2))
 #let verdict(ok) = if ok { text(fill: rgb("#1a7f37"), weight: "bold")[matches] } else { text(fill: rgb("#b42318"), weight: "bold")[differs] }
@@ -37,13 +40,16 @@ with Table I's AoA ranges, giving #sg.n_unique_pairs unique beam-angle pairs, ex
 copying the data of the AoA each repeated AoA repeats, with N#sub[g] = 10 grasps per collected AoA.
 
 *The one calibration.* The simulator's noise and sag are unknown. Sag is left at zero; the scale of the
-noise (`hapnb.sim.defaults.BEAM_NOISE`: 8 FSR counts, 0.5° and 0.5 mm of re-placement) was calibrated
-once, by bisection, against the paper's single-glance accuracy on the 207 unique pairs (88.4%). No scale
-reaches it: even at #str(calc.round(100 * sg.noise_scale, digits: 2))% of the planned noise the accuracy is
-#pct(sg.accuracy_207), and without any noise it is still below 92%. The bisection therefore drives the
-noise to almost nothing (scale #str(calc.round(sg.noise_scale, digits: 4))). The gap is structural: the
-simulated gripper gives identical readings at some AoAs of different members (where it barely touches
-them, or touches a part two sections share), which no amount of averaging separates.
+noise (`hapnb.sim.defaults.BEAM_NOISE`: #sim.beam_noise.sensor_noise FSR counts, #sim.beam_noise.jitter_angle° and
+#sim.beam_noise.jitter_position mm of re-placement) was calibrated once against the paper's single-glance
+accuracy on the 207 unique pairs (88.4%). The calibration evaluates no noise first; only if that meets the
+target does it go on to full noise and bisection, and the scale it returns is always one it evaluated (the
+table below lists every evaluation). #if cal.at(0).meets_target == "False" [Here even no noise gives
+#pct(float(cal.at(0).accuracy_207)), below the target, so no scale reaches it and the calibrated scale is 0:
+the gap is structural. The simulated gripper gives identical readings at some AoAs of different members
+(where it touches them at one point per finger, or touches a part two sections share), which no amount of
+averaging separates. Every simulated number below is at zero noise unless it says otherwise.] else [The
+calibrated scale is #str(calc.round(sg.noise_scale, digits: 4)), at which the accuracy is #pct(sg.accuracy_207).]
 
 #table(columns: 3, align: (right, right, right),
   [noise scale], [accuracy, 324 pairs], [accuracy, 207 pairs],
@@ -56,7 +62,23 @@ A random forest of 100 trees is trained on 90% of the complete set and tested on
 the 10 grasps of every collected pair, with all its copies at the repeated AoAs, so that every one of the
 324 pairs has a test grasp and no test grasp has an identical copy in training under another label.
 
-#figure(image("figures/beams_confusion.png", width: 88%), caption: [Fig. 5 on simulated data. Simulated data.])
+#figure(image("figures/beams_confusion.png", width: 88%), caption: [Fig. 5 on simulated data, each confusion
+filled with the colour of its cause: red a symmetric repeat, green insufficient contact, blue a portion shared
+with another member. Simulated data.])
+
+*Why the glance confuses pairs.* Each confusion is classified from MuJoCo's noise-free grasp of the true pair
+(`hapnb.beam_confusions`): a symmetric repeat (the named pair is the same physical grasp), insufficient
+contact (fewer than 3 contact points on the finger links: the sensors see where the two fingers stop and
+nothing of the shape between; the threshold was set after seeing the counts of contact points, of which
+#cc.contact_points.pairs().map(p => p.at(1) + " grasps touch at " + p.at(0)).join(", ")), or a portion that
+reads like a part of another pair. Of the 324 test grasps,
+#cc.by_cause_324.pairs().map(p => str(p.at(1)) + " are confused by " + p.at(0).replace("_", " ")).join(", ").
+Among the 207 unique pairs, *#cc.confused_pairs_207 are confused* (the paper: #cc.paper_confused_pairs_207).
+
+#figure(image("figures/beams_fig6_patterns.png", width: 95%), caption: [Fig. 6 on simulated data: noise-free
+FSR patterns of confused pairs, the true pair beside the pair the forest named. Simulated data.])
+#figure(image("figures/beams_fig7_contacts.png", width: 95%), caption: [Fig. 7 on simulated data: the gripper's
+points of contact (red) on members of similar cross-section at 180°. Simulated data.])
 
 #table(columns: 4, align: (left, right, right, left),
   [single-glance accuracy], [paper], [simulated], [],
@@ -108,12 +130,10 @@ The paper's Table II, as printed (`data/external/beams_table2_printed.csv`):
   [all votes below τ], [#p15.all_below], [#s15.all_below], verdict(p15.all_below == s15.all_below),
   [average glances], [1.19], [#r2(float(s15.mean_glances))], verdict(calc.round(float(s15.mean_glances), digits: 2) == 1.19),
 )
-Every simulated row adds up to 324, counting a column for runs still unresolved after 10 glances. The trends
-match the paper's. Most pairs are settled by one glance. Raising τ settles more at once, but leaves more
-starts with every vote below τ. What differs: the simulated first glances are less certain (single-glance
-accuracy #pct(sg.accuracy_207) against 88.4%). The simulated forest's wrong votes more often stand above τ
-alone, so more starts end misclassified. Runs of more than two glances are rarer in the simulation than in
-the paper.
+Every simulated row adds up to 324, counting a column for runs still unresolved after 10 glances. As in the
+paper, most pairs are settled by one glance, and raising τ leaves more starts with every vote below τ. What
+differs: the simulated first glances are less certain (single-glance accuracy #pct(sg.accuracy_207) against
+88.4%), so more starts end misclassified: a wrong vote above τ alone ends a run.
 
 = Case studies (Figs. 8 and 9, τ = 15%)
 
@@ -123,8 +143,9 @@ the paper.
 - *L 50 × 50 at −100°* (the paper: −100° against −140°, then three more glances): simulated,
   #case(cs.l50_minus100).
 
-In the simulated data neither of the paper's two hard starts is hard: the simulated gripper's readings at
-these AoAs are distinct. The start that needs the most glances at τ = 15% is shown instead:
+#if cs.t50_180.glances == 1 and cs.l50_minus100.glances == 1 [In the simulated data neither of the paper's two
+hard starts is hard: the simulated gripper's readings at these AoAs are distinct.] The start that needs the
+most glances at τ = 15% is shown as well:
 #cs.hardest.beam at #cs.hardest.start°, #case(cs.hardest), turning by #cs.hardest.shifts.map(str).join(", ")°.
 
 #figure(image("figures/beams_case_hardest.png", width: 100%), caption: [The hardest simulated start: votes above τ
@@ -134,8 +155,35 @@ after each glance (left) and the information of every candidate shift (right). S
 
 = The simulated gripper
 
+The gripper and the members are MuJoCo scenes built in code (`hapnb.sim`). Each member is a fixed body, like a
+truss member (no sag), made of convex pieces of its section (L, T, + and I split into their flanges and web).
+Each finger is a chain of three short polyurethane links on stiff flexures driven by one cable, its servo's
+force limited to the torque threshold; the pad rubber spreads each contact force over the FSRs' footprints, and
+an FSR reads nothing below 0.2 N, then a saturating 10-bit count with its own part-to-part gain
+(`hapnb/sim/defaults.py` gives the sources).
+
 #figure(image("figures/sim_beams_gallery.png", width: 100%),
-  caption: [Simulated grasps of the beam members (sensors coloured by FSR count). Simulated data.])
+  caption: [Settled simulated grasps of the beam members, top and side views; pads coloured by force, red dots:
+  contacts. Simulated data.])
+
+*Physics checks* over the #chk.n_grasps noise-free grasps (every member at every AoA): the deepest
+interpenetration of finger and steel is #str(calc.round(chk.deepest_rigid_mm, digits: 2)) mm; the fingers stopped
+#chk.stops.torque times at the torque threshold while touching, #chk.stops.joint_limit times at a joint limit and
+#chk.stops.stall times neither; in #pct(chk.standoff_share) of the grasps the open gripper stood back from its set
+distance to clear the member.
+
+*Predictions, before and after the change of physics*, beside the planar contact model that the MuJoCo engine
+replaced (its last report, kept in `reports/planar_model_results.toml`):
+
+#table(columns: 4, align: (left, right, right, right),
+  [prediction], [paper], [planar model], [MuJoCo],
+  [calibrated noise scale], [—], [#planar.beams.noise_scale (never evaluated)], [#str(calc.round(sg.noise_scale, digits: 4))],
+  [single-glance accuracy, 324 pairs], [54.24%], [#pct(planar.beams.accuracy_324)], [#pct(sg.accuracy_324)],
+  [single-glance accuracy, 207 pairs], [88.4%], [#pct(planar.beams.accuracy_207)], [#pct(sg.accuracy_207)],
+  [confused pairs among the 207], [24], [—], [#cc.confused_pairs_207],
+  [Table II at τ = 15%: average glances], [1.19], [#planar.beams.table2_tau15_mean_glances], [#r2(float(s15.mean_glances))],
+  [Table II at τ = 15%: misclassified], [#p15.misclassified], [#planar.beams.table2_tau15_misclassified], [#s15.misclassified],
+)
 
 = Beyond the paper: every strategy on the beams
 

@@ -15,6 +15,10 @@
 #let s2 = json("results/scenario2_summary.json")
 #let acc = csv("results/figure7_accuracy.csv", row-type: dictionary)
 #let eff = csv("results/figure8_grasps.csv", row-type: dictionary)
+#let sim = json("results/sim_summary.json")
+#let chk = json("results/sim_physics_checks.json").at("xia2021-objects")
+#let mat = csv("results/sim_material_response.csv", row-type: dictionary)
+#let planar = toml("planar_model_results.toml")
 #let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
 #let ids(xs) = xs.map(str).join(", ")
 #let r2(x) = str(calc.round(x, digits: 2))
@@ -117,26 +121,80 @@ The difference points to a baseline that differs from Algorithm 2 as published, 
 = The simulator behind the raw-data experiments <simulator>
 
 The paper's raw sensor readings are not public. The experiments that need them (building the
-dataset from readings, the ±20° scenario) take them from `hapnb.sim`, a planar grasp simulator:
-each object is a stack of cross-sections (one per grasp height, declared in
-`hapnb/sim/catalogues/xia2021_objects.toml` from the paper's section 3.1.1), the ReFlex-like hand closes
-two-link fingers on it until they touch, and each of its 9 pressure sensors per finger reads the
-compression of its skin. *Everything in this section is simulated, not the paper's data.*
+dataset from readings, the ±20° scenario) take them from `hapnb.sim`, which runs every grasp in
+MuJoCo #sim.mujoco_version. Each object is a stack of cross-sections, one per 80 mm height band, declared
+in `hapnb/sim/catalogues/xia2021_objects.toml` from the paper's section 3.1.1 and built into MuJoCo geoms
+in code (`MjSpec`: cylinders, and convex mesh prisms for polygons, non-convex sections split into
+convex pieces); it stands free on a table under gravity, with a mass and a friction of its material, so
+the closing fingers can push and turn it. The ReFlex-like hand is mounted with its fingers horizontal
+(placement from the ReFlex's URDF: fingers 1 and 2 side by side, here 26 mm above and below the thumb).
+Each finger is a proximal link on a tendon servo, position-controlled along a closing ramp with its force
+limited to the torque threshold, and a distal link on a flexure (a spring joint), so a blocked proximal
+link lets the distal link wrap: the under-actuated design. Each finger stops at its torque threshold or a
+joint limit. Its 9 pressure sensors (5 proximal, 4 distal) read the contact force that the pad rubber
+spreads over each sensor's footprint, as a TakkTile barometer would: 0 to 25 kPa in steps of 0.05 kPa
+(`hapnb/sim/defaults.py` gives the sources). *Everything in this section is simulated, not the paper's data.*
 
 #figure(image("figures/sim_objects_gallery.png", width: 100%),
-  caption: [Simulated grasps of some of the 23 objects (top view of the grasp height; sensors coloured by
-  pressure). Simulated data.])
+  caption: [Settled simulated grasps of some of the 23 objects, each as a top view at the grasp height
+  and a side view, in the hand's frame. Pads coloured by force; red dots: contacts. Simulated data.])
+
+== Physics checks
+
+Over the noise-free dataset (#chk.n_grasps grasps: every object at every pose):
+
+#table(columns: 2, align: (left, right),
+  [check], [simulated],
+  [deepest interpenetration, rigid material (glass, ceramic, metal, hard plastic)], [#r2(chk.deepest_rigid_mm) mm],
+  [deepest interpenetration, soft material (balls, bottles)], [#r2(chk.deepest_soft_mm) mm],
+  [grasps in which the object slid over 1 mm or turned over 2°], [#pct(chk.moved_share)],
+  [mean slide of the object while the fingers close], [#r2(chk.mean_shift_mm) mm],
+  [grasps in which the open hand stood back to clear the object], [#pct(chk.standoff_share)],
+  [finger stops at the torque threshold while touching], [#chk.stops.torque],
+  [finger stops at a joint limit (closing on air)], [#chk.stops.joint_limit],
+  [finger stops neither touching nor at a limit], [#chk.stops.stall],
+)
+
+*Force over indentation.* The catalogue's stiffness of each material sets the softness of its contacts
+(`hapnb/sim/scene.py`: the stiffness in series with the pad rubber's, mapped to MuJoCo's contact time
+constant). The mean force the fingers press with and the mean force-weighted indentation it causes:
+
+#table(columns: 5, align: (left, right, right, right, right),
+  [material], [stiffness (kPa)], [force (N)], [indentation (mm)], [N/mm],
+  ..mat.filter(r => r.catalogue == "xia2021-objects").map(r => (r.material, r.stiffness_kpa, r2(float(r.force_n)), r3(float(r.indentation_mm)), if r.force_per_mm == "" [—] else [#calc.round(float(r.force_per_mm))])).flatten(),
+)
+Force over indentation grows with the stiffness up to that of the pad rubber and levels off above it, as
+springs in series do: on rigid bodies the pad is the compliant part. Known gaps, each a strict expected
+failure in `tests/test_sim.py`: the tennis ball reads a higher peak pressure than the silicone ball (a contact
+is a point, so a stiffer one does not concentrate pressure); a circle's readings still vary with the
+approach angle by up to 2.6 kPa (one standard deviation); boxes turned by up to 15° do not, on average, turn
+square as the fingers close.
 
 #figure(image("figures/sim_object_readings.png", width: 90%),
   caption: [Simulated readings of one object at its 16 poses (mean of repeats, each sensor scaled to its
   range). Simulated data.])
 
+== Predictions, before and after the change of physics
+
+The same numbers from the planar contact model the MuJoCo engine replaced (its last report, kept in
+`reports/planar_model_results.toml`), and from the MuJoCo engine:
+
+#table(columns: 4, align: (left, right, right, right),
+  [prediction], [paper], [planar model], [MuJoCo],
+  [K chosen by the elbow method], [53], [#planar.xia2021.elbow_k], [#st1.elbow_k],
+  [(object, pose) pairs whose repeats split over clusters], [none (assumed)], [#pct(planar.xia2021.split_poses_share)], [#pct(st1.split_poses_share)],
+  [Scenario 2: share identified correctly], [not stated], [#pct(planar.xia2021.scenario2_correct)], [#pct(s2.overall_correct)],
+  [Scenario 2: average grasps with ±20° error], [#s2.paper_mean_grasps], [≥ #planar.xia2021.scenario2_mean_grasps], [#r2(s2.mean_grasps)],
+  [average grasps without uncertainty (simulated Table 1)], [#s2.paper_mean_grasps_without], [#planar.xia2021.mean_grasps_without_uncertainty], [#r2(s2.mean_grasps_without)],
+)
+
 = From raw readings: the simulated Table 1 (section 2.1)
 
 The dataset was rebuilt from *simulated* readings: the 23 objects at the 16 exact poses, #st1.repeats
 repeats each (#st1.n_grasps grasps), with the repeat noise of `hapnb.sim.defaults.DATASET_NOISE`
-(3 kPa on the pressures, 0.3° on the encoders, 1° and 0.5 mm of re-placement between repeats; set once,
-with their reasons, and not tuned). Min-max normalisation, K-means with the elbow method and the majority
+(#sim.dataset_noise.sensor_noise kPa on the pressures, #sim.dataset_noise.encoder_noise° on the encoders,
+#sim.dataset_noise.jitter_angle° and #sim.dataset_noise.jitter_position mm of re-placement between repeats;
+set once, with their reasons, and not tuned). Min-max normalisation, K-means with the elbow method and the majority
 cluster of each (object, pose) give the descriptions.
 
 #table(columns: 4, align: (left, right, right, left),

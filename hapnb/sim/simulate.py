@@ -84,6 +84,8 @@ class SettledGrasp:
         What stopped each finger (:data:`STOPS`).
     contacts : list of ndarray
         Per grasp, the world positions (mm) of hand-object contacts.
+    contact_geoms : list of ndarray of int
+        Per grasp, the hand geom of each of those contacts (a link or a fingertip).
     """
 
     scene: Scene
@@ -101,6 +103,7 @@ class SettledGrasp:
     standoff_mm: np.ndarray
     stops: np.ndarray
     contacts: list[np.ndarray]
+    contact_geoms: list[np.ndarray]
 
 
 def _near(
@@ -261,6 +264,7 @@ def settle_grasps(
     pad_force = np.zeros((n, hand.n_pads))
     stops = np.empty((n, len(hand.fingers)), dtype=object)
     contacts: list[np.ndarray] = []
+    contact_geoms: list[np.ndarray] = []
     object_geoms = set(scene.object_geoms.tolist())
     table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
     # Each finger geom: its finger, its body, and its link's pads (first index, centres in m).
@@ -287,7 +291,8 @@ def settle_grasps(
         data.ctrl[:] = ctrl[-1]
         mujoco.mj_forward(model, data)
         touching = np.zeros(len(hand.fingers), dtype=bool)
-        pts = []
+        pts: list[np.ndarray] = []
+        geoms: list[int] = []
         deepest, depth_force, total_force = 0.0, 0.0, 0.0
         for c_index, con in enumerate(data.contact[: data.ncon]):
             g1, g2 = int(con.geom1), int(con.geom2)
@@ -310,6 +315,7 @@ def settle_grasps(
             depth_force += normal * max(-float(con.dist), 0.0)
             total_force += normal
             pts.append(np.asarray(con.pos) / _MM)
+            geoms.append(finger_geom)
             if finger_geom not in link_of_geom:
                 continue
             _, body, start, centres = link_of_geom[finger_geom]
@@ -324,6 +330,7 @@ def settle_grasps(
         indentation[i] = depth_force / total_force / _MM if total_force > 0 else 0.0
         contact_force[i] = total_force
         contacts.append(np.array(pts).reshape(-1, 3))
+        contact_geoms.append(np.array(geoms, dtype=int))
         act_force[i] = data.actuator_force[scene.actuator_ids]
         for k in np.flatnonzero(~touching):
             touching[k] = _near(model, data, finger_geoms[k], scene.object_geoms, 0.5 * _MM)
@@ -366,6 +373,7 @@ def settle_grasps(
         standoff_mm=standoff,
         stops=stops,
         contacts=contacts,
+        contact_geoms=contact_geoms,
     )
 
 
