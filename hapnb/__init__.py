@@ -21,13 +21,14 @@ schema, grasp_io, descriptions
     estimator that turns raw grasps into object descriptions (section 2.1).
 scenario2, xia2021
     The paper's tables and figures, and Scenario 2 on simulated readings.
-beams, beam_plots
-    The beam study: forest votes, a threshold and the next best AoA.
+beams, beam_plots, beam_confusions
+    The beam study: forest votes, a threshold and the next best AoA; why a
+    single glance confuses pairs (Fig. 5's causes).
 strategies, comparison, beam_comparison, policy_tree
     One interface for every policy and identifier (Bayesian identification,
     expected information gain), and the side-by-side comparisons.
 sim
-    The planar grasp simulator that provides raw readings.
+    The MuJoCo grasp simulator that provides raw readings.
 plotting, comparison_plots, results, paths, pipeline
     Figures, atomic result files, project paths, notebook execution.
 """
