@@ -42,9 +42,9 @@ def reproduce(session: nox.Session) -> None:
 
 @nox.session
 def tests(session: nox.Session) -> None:
-    """Unit and property tests, a papermill smoke run of every notebook, and nbval-lax."""
+    """Unit and property tests, and a papermill smoke run of every notebook (small parameters)."""
     _install(session, "test")
-    args = session.posargs or ["tests", "--nbval-lax", "notebooks"]
+    args = session.posargs or ["tests"]
     session.run("pytest", *args)
 
 

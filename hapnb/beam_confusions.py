@@ -128,6 +128,7 @@ def confusion_causes(
         "link_contacts",
         "tip_contacts",
         "cause",
+        "true_unique",
         "confused_207",
     ]
     return pd.DataFrame(rows, columns=columns)
