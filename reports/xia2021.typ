@@ -215,13 +215,15 @@ of its extra part, though split repeats add differences at some other poses. Obj
 pattern matches the published one exactly: #ids(st1.same_pose_pattern).
 
 *What does not.* The elbow of the simulated inertia curve lies at K = #st1.elbow_k, far below the paper's 53;
-at that K the pairs #st1.duplicates_at_elbow.map(g => ids(g)).join(" and ") share descriptions (the bump on
-the cap of object 10 and the stiffness difference of 13/14 are finer than the elbow's clusters). The
-paper's premise that all objects are distinguishable is therefore enforced by raising K to #st1.k_used. The
-repeats of #pct(st1.split_poses_share) of the (object, pose) pairs fall into more than one cluster (the worst
-has only #pct(st1.worst_split_majority_share) in its majority cluster), which the paper assumes never
-happens: flat faces pressing on straight links move the contact along the sensors with every degree of
-re-placement. Columns left out as mostly noise (sensors the dataset never presses): #st1.noise_columns.len().
+#if st1.duplicates_at_elbow.len() > 0 [at that K the groups #st1.duplicates_at_elbow.map(g => "{" + ids(g) + "}").join(" and ")
+share descriptions, and] the paper's premise that all objects are distinguishable is enforced by raising K
+to #st1.k_used. The repeats of #pct(st1.split_poses_share) of the (object, pose) pairs fall into more than one
+cluster (the worst has only #pct(st1.worst_split_majority_share) in its majority cluster), which the paper
+assumes never happens. Two things move a repeat's contacts: the degree of re-placement turns a flat face
+against the pads, and the free-standing object slides and turns while the fingers close (in
+#pct(chk.moved_share) of the noise-free grasps by more than 1 mm or 2°), settling where the three torque-limited
+fingers balance. Columns left out as mostly noise (the default `max_noise_share`, a deviation from the paper's
+plain min-max): #st1.noise_columns.len().
 
 #figure(image("figures/sim_elbow.png", width: 70%), caption: [Elbow method on the simulated dataset. Simulated data.])
 #figure(image("figures/sim_table1.png", width: 85%), caption: [The simulated Table 1 (compare with Figure 1). Simulated data.])
@@ -256,10 +258,11 @@ sensors of the finger, while a circle turned by any angle presses the same senso
 
 *What does not, and why.* The simulated uncertainty costs far more than the paper's 4.08 grasps: only
 #pct(s2.bank_agreement) of the noisy grasps land in the cluster the dataset describes, against 100% in
-Scenario 1. The simulator's fingers are rigid links with a thin skin; a real under-actuated finger conforms
-to a turned face, and the paper's ±20° is a bound, not necessarily a uniform spread. The simulated numbers
-are predictions of this model, not estimates of the paper's hardware; no simulator parameter was adjusted to
-move them. #if s2.gave_up_trials > 0 [#s2.gave_up_trials efficiency trials gave up after 200 attempts and
+Scenario 1. A turn of up to 20° changes where a flat face meets the pads, and the free object then settles into
+another balance of the three fingers; the paper's ±20° is a bound, not necessarily a uniform spread. The
+simulated numbers are predictions of this model, not estimates of the paper's hardware; no simulator parameter
+was adjusted to move them. The bank holds #s2.bank_size grasps per (object, pose) (the planar model's report
+used 200; the MuJoCo engine is slower, and 50 keeps `nox -s reproduce` within its time). #if s2.gave_up_trials > 0 [#s2.gave_up_trials efficiency trials gave up after 200 attempts and
 are left out of the averages, which are therefore lower bounds.]
 
 #v(1em)
