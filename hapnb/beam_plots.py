@@ -93,7 +93,7 @@ def plot_confusion(
     fig.text(
         0.01,
         0.003,
-        _SOURCE + "; black: a test grasp predicted there; red outlines: repeated AoAs of "
+        _SOURCE + "; black: a test grasp predicted there; red outlines: repeated AoAs of\n"
         "symmetric beams; filled: confusions by cause (red symmetric repeat, green "
         "insufficient contact, blue shared portion)",
         fontsize=7,
