@@ -9,6 +9,7 @@ nox -s reproduce      # notebooks -> reports/results, reports/figures, reports/*
 nox -s tests          # unit, property and notebook tests
 nox -s lint           # ruff and sp-repo-review
 nox -s benchmark      # speed comparisons, printed side by side
+nox -s lab            # JupyterLab on the project's environment (notebook group installed)
 """
 
 from __future__ import annotations
@@ -43,6 +44,18 @@ def tests(session: nox.Session) -> None:
 
 
 @nox.session(default=False)
+def lab(session: nox.Session) -> None:
+    """JupyterLab on this session's environment, with the package and the notebook group.
+
+    The notebooks name the kernel ``python3``; the kernel spec is installed into this
+    environment (``--sys-prefix``), so ``python3`` there runs this environment's Python.
+    """
+    _install(session, "notebooks")
+    session.run("python", "-m", "ipykernel", "install", "--sys-prefix", "--name", "python3")
+    session.run("jupyter", "lab", "notebooks/", *session.posargs)
+
+
+@nox.session(default=False)
 def lint(session: nox.Session) -> None:
     """ruff, and the Scientific Python repo-review checks."""
     session.install(*nox.project.dependency_groups(PYPROJECT, "lint"))
@@ -58,6 +71,7 @@ def benchmark(session: nox.Session) -> None:
     session.run("python", "benchmarks/bench_information_gain.py", *session.posargs)
     session.run("python", "benchmarks/bench_simulator.py")
     session.run("python", "benchmarks/bench_policies.py")
+    session.run("python", "benchmarks/bench_describer.py")
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .paths import find_project_root
+from .schema import _show
 
 __all__ = [
     "TABLE1_FILE",
@@ -47,18 +48,23 @@ def label_table_from_long(
     long : DataFrame
         One row per (object, pose) with the cluster id in ``cluster_col``.
     object_col, pose_col, cluster_col : str
-        Column names.
+        Column names (three different columns).
 
     Returns
     -------
     DataFrame of shape (n_objects, n_poses)
-        Index ``object``, columns the poses in sorted order, integer cluster ids.
+        Index ``object`` (sorted), columns the poses in the order they first
+        appear in ``long``, integer cluster ids (int64).
 
     Raises
     ------
+    TypeError
+        If ``long`` is not a DataFrame.
     ValueError
-        If a column is missing, a cluster id is not an integer, an
-        (object, pose) pair appears twice, or an object lacks a pose.
+        If a column is missing or named twice, an object or pose is missing
+        (NaN), a cluster id is not a finite integer or lies outside the int64
+        range (ids are never wrapped around), an (object, pose) pair appears
+        twice, or an object lacks a pose.
 
     Examples
     --------
@@ -67,18 +73,46 @@ def label_table_from_long(
     >>> label_table_from_long(long).to_numpy().tolist()
     [[0, 1], [0, 2]]
     """
+    if not isinstance(long, pd.DataFrame):
+        raise TypeError(f"label_table_from_long needs a DataFrame; got {type(long).__name__}")
+    names = {"object_col": object_col, "pose_col": pose_col, "cluster_col": cluster_col}
+    if len(set(names.values())) < 3:
+        raise ValueError(f"object_col, pose_col and cluster_col must be different columns; {names}")
     missing = [c for c in (object_col, pose_col, cluster_col) if c not in long.columns]
     if missing:
         raise ValueError(f"label table is missing column(s) {missing}; has {list(long.columns)}")
     if long.empty:
         raise ValueError("label table is empty")
-    clusters = pd.to_numeric(long[cluster_col], errors="coerce")
-    bad = long.loc[clusters.isna() | (clusters != np.round(clusters)), cluster_col]
+    for col in (object_col, pose_col):
+        if long[col].isna().any():
+            row = long.index[long[col].isna().to_numpy()][0]
+            raise ValueError(f"column {col!r} has a missing value at row {row}")
+    raw = long[cluster_col]
+    if pd.api.types.is_bool_dtype(raw):
+        raise ValueError(f"column {cluster_col!r} must hold integer cluster ids; got booleans")
+    clusters = pd.to_numeric(raw, errors="coerce")
+    as_float = clusters.astype(float)
+    bad = long.loc[
+        clusters.isna() | ~np.isfinite(as_float) | (as_float != np.round(as_float)), cluster_col
+    ]
     if len(bad):
         raise ValueError(
-            f"column {cluster_col!r} must hold integer cluster ids; "
-            f"first bad value {bad.iloc[0]!r} at row {bad.index[0]}"
+            f"column {cluster_col!r} must hold finite integer cluster ids; "
+            f"first bad value {_show(bad.iloc[0])} at row {bad.index[0]}"
         )
+    limit = float(np.iinfo(np.int64).max)
+    if clusters.dtype == np.uint64:
+        too_big = clusters > np.uint64(np.iinfo(np.int64).max)
+    else:
+        too_big = as_float.abs() >= limit
+    if too_big.any():
+        row = long.index[too_big.to_numpy()][0]
+        raise ValueError(
+            f"cluster id {_show(raw.loc[row])} at row {row} lies outside the int64 range "
+            f"(|id| < 2**63); renumber the clusters (0, 1, ...) so that distinct ids stay distinct"
+        )
+    if not pd.api.types.is_integer_dtype(clusters):
+        clusters = as_float  # integer-valued floats below 2**53 convert exactly
     dup = long.duplicated([object_col, pose_col], keep=False)
     if dup.any():
         row = long.loc[dup].iloc[0]
@@ -88,7 +122,13 @@ def label_table_from_long(
     # pivot, not pivot_table: duplicates were refused above, none may be aggregated.
     typed = long.assign(**{cluster_col: clusters.astype(np.int64)})
     table = typed.pivot(index=object_col, columns=pose_col, values=cluster_col)  # noqa: PD010
-    table = table.sort_index().sort_index(axis=1)
+    try:
+        table = table.sort_index()
+    except TypeError as err:
+        raise ValueError(
+            f"column {object_col!r} mixes kinds of values that cannot be sorted"
+        ) from err
+    table = table[list(pd.unique(long[pose_col]))]
     if table.isna().any().any():
         obj, pose = next(
             (o, p) for o in table.index for p in table.columns if pd.isna(table.loc[o, p])

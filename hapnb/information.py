@@ -77,8 +77,13 @@ def encode_labels(labels: npt.ArrayLike) -> tuple[np.ndarray, int]:
     Parameters
     ----------
     labels : array-like of shape (n_objects, n_poses)
-        Cluster ids (any hashable, sortable values; integers are kept as they
-        are when they are already small and non-negative).
+        Cluster ids: integers, floats or strings (any values of one sortable
+        kind). Integers are kept as they are when they are non-negative and
+        below ``n_objects + 1024`` (so the per-pose count tables stay no larger
+        than ``n_poses x (n_objects + 1024)``); every other table is renumbered
+        0, 1, ... in sorted order of its distinct values. Equal labels get equal
+        codes, distinct labels distinct codes (no overflow: Python ints beyond
+        int64, such as ``10**19``, are compared exactly).
 
     Returns
     -------
@@ -90,18 +95,39 @@ def encode_labels(labels: npt.ArrayLike) -> tuple[np.ndarray, int]:
     Raises
     ------
     ValueError
-        If ``labels`` is not two-dimensional or is empty.
+        If ``labels`` is not two-dimensional, is empty, holds a missing (NaN or
+        None) label, or mixes kinds of values that cannot be compared.
     """
     arr = np.asarray(labels)
     if arr.ndim != 2:
         raise ValueError(f"labels must be a 2-D (objects x poses) table; got shape {arr.shape}")
     if arr.size == 0:
         raise ValueError(f"labels table is empty (shape {arr.shape})")
+    if arr.dtype == bool:
+        arr = arr.astype(np.intp)
     if np.issubdtype(arr.dtype, np.integer):
         lo, hi = int(arr.min()), int(arr.max())
-        if lo >= 0 and hi < arr.size + 1024:
+        if lo >= 0 and hi < arr.shape[0] + 1024:
             return arr.astype(np.intp, copy=False), hi + 1
-    _, inverse = np.unique(arr, return_inverse=True)
+    elif np.issubdtype(arr.dtype, np.floating):
+        if np.isnan(arr).any():
+            obj, pose = np.argwhere(np.isnan(arr))[0]
+            raise ValueError(f"label at object row {obj}, pose column {pose} is missing (NaN)")
+    elif arr.dtype == object:
+        missing = np.array([v is None or (isinstance(v, float) and v != v) for v in arr.flat])
+        if missing.any():
+            obj, pose = np.unravel_index(int(np.flatnonzero(missing)[0]), arr.shape)
+            raise ValueError(f"label at object row {obj}, pose column {pose} is missing")
+    elif not (np.issubdtype(arr.dtype, np.str_) or np.issubdtype(arr.dtype, np.bytes_)):
+        raise ValueError(f"labels must be integers, floats or strings; got dtype {arr.dtype}")
+    try:
+        _, inverse = np.unique(arr.ravel(), return_inverse=True)
+    except TypeError as err:
+        kinds = sorted({type(v).__name__ for v in arr.flat})
+        raise ValueError(
+            f"labels mix values that cannot be compared ({', '.join(kinds)}); "
+            "use one kind of cluster id"
+        ) from err
     codes = inverse.reshape(arr.shape).astype(np.intp)
     return codes, int(codes.max()) + 1
 
@@ -138,11 +164,20 @@ def _candidate_codes(
         if idx.shape != (codes.shape[0],):
             raise ValueError(f"candidate mask has shape {idx.shape}; expected ({codes.shape[0]},)")
         idx = np.flatnonzero(idx)
-    elif idx.size and (idx.min() < 0 or idx.max() >= codes.shape[0]):
-        raise ValueError(
-            f"candidate index out of range 0..{codes.shape[0] - 1}: "
-            f"{idx[(idx < 0) | (idx >= codes.shape[0])][0]}"
-        )
+    else:
+        if idx.ndim != 1 or (idx.size and not np.issubdtype(idx.dtype, np.integer)):
+            raise ValueError(
+                "candidates must be a boolean mask or a 1-D sequence of integer row indices; "
+                f"got dtype {idx.dtype}, shape {idx.shape}"
+            )
+        if idx.size and (idx.min() < 0 or idx.max() >= codes.shape[0]):
+            raise ValueError(
+                f"candidate index out of range 0..{codes.shape[0] - 1}: "
+                f"{idx[(idx < 0) | (idx >= codes.shape[0])][0]}"
+            )
+        uniq, counts = np.unique(idx, return_counts=True)
+        if (counts > 1).any():
+            raise ValueError(f"candidate index {uniq[counts > 1][0]} is listed more than once")
     if idx.size == 0:
         raise ValueError("the candidate set is empty")
     return codes[idx], n_codes

@@ -220,6 +220,7 @@ def plot_inertia_curve(
     chosen: int,
     paper_k: int | None = None,
     source: str = "Data: hapnb simulator (not the paper's measurements)",
+    title: str = "Elbow method on the simulated dataset",
 ) -> Figure:
     """K-means inertia against K, with the elbow and the K used marked.
 
@@ -235,6 +236,8 @@ def plot_inertia_curve(
         The paper's K, drawn for comparison.
     source : str
         Data-source note.
+    title : str
+        Axes title (say which dataset it is).
 
     Returns
     -------
@@ -256,7 +259,7 @@ def plot_inertia_curve(
         ax.axvline(paper_k, color="tab:green", ls=":", label=f"paper's K = {paper_k}")
     ax.set_xlabel("number of clusters K")
     ax.set_ylabel("K-means inertia (normalised units)")
-    ax.set_title("Elbow method on the simulated dataset")
+    ax.set_title(title)
     ax.legend(fontsize=8, frameon=False)
     ax.grid(alpha=0.3)
     _add_source(fig, source)

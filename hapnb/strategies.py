@@ -39,7 +39,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy.special import logsumexp, xlogy
 
-from .information import choose_pose_ig
+from .information import choose_pose_ig, encode_labels
 
 __all__ = [
     "BayesIdentifier",
@@ -98,6 +98,10 @@ class Policy(Protocol):
 def one_hot_likelihood(labels: npt.ArrayLike) -> np.ndarray:
     """The measurement model of exact measurements: P(c | o, p) = 1 if labels[o, p] == c.
 
+    The observation axis is indexed by the cluster id itself, so the ids must
+    be small non-negative integers (renumber others with
+    :func:`hapnb.information.encode_labels` and measure the codes).
+
     Parameters
     ----------
     labels : array-like of shape (n_objects, n_poses)
@@ -106,10 +110,36 @@ def one_hot_likelihood(labels: npt.ArrayLike) -> np.ndarray:
     Returns
     -------
     ndarray of shape (n_poses, n_objects, n_clusters)
+
+    Raises
+    ------
+    ValueError
+        If an id is negative or not an integer, or the largest id would make
+        the array larger than 2**27 cells (1 GiB).
     """
     table = np.asarray(labels)
+    if table.ndim != 2 or table.size == 0:
+        raise ValueError(f"labels must be a non-empty 2-D table; got shape {table.shape}")
+    if not np.issubdtype(table.dtype, np.integer):
+        raise ValueError(
+            f"one_hot_likelihood needs integer cluster ids; got dtype {table.dtype} "
+            "(renumber them with hapnb.information.encode_labels)"
+        )
     n_obj, n_pose = table.shape
-    out = np.zeros((n_pose, n_obj, int(table.max()) + 1))
+    if table.min() < 0:
+        obj, pose = np.argwhere(table < 0)[0]
+        raise ValueError(
+            f"cluster id {int(table[obj, pose])} at object row {obj}, pose column {pose} is "
+            "negative: ids index the observation axis (renumber with "
+            "hapnb.information.encode_labels)"
+        )
+    n_clusters = int(table.max()) + 1
+    if n_pose * n_obj * n_clusters > 2**27:
+        raise ValueError(
+            f"largest cluster id {n_clusters - 1} would need a {n_pose} x {n_obj} x {n_clusters} "
+            "likelihood array; renumber the ids with hapnb.information.encode_labels"
+        )
+    out = np.zeros((n_pose, n_obj, n_clusters))
     out[np.arange(n_pose)[None, :], np.arange(n_obj)[:, None], table] = 1.0
     return out
 
@@ -150,13 +180,15 @@ def expected_information_gain_exact(belief: np.ndarray, labels: np.ndarray) -> n
     Parameters
     ----------
     belief : ndarray of shape (n_hypotheses,)
-    labels : ndarray of shape (n_hypotheses, n_poses), non-negative ints
+    labels : ndarray of shape (n_hypotheses, n_poses)
+        Cluster ids of any kind :func:`hapnb.information.encode_labels` takes
+        (negative or huge ids are renumbered first; only equality matters).
 
     Returns
     -------
     ndarray of shape (n_poses,)
     """
-    n_codes = int(labels.max()) + 1
+    labels, n_codes = encode_labels(labels)
     n_poses = labels.shape[1]
     flat = labels + np.arange(n_poses)[None, :] * n_codes
     weights = np.broadcast_to(belief[:, None], labels.shape)
@@ -236,10 +268,24 @@ class BayesIdentifier:
     likelihood : ndarray of shape (n_actions, n_hypotheses, n_observations)
         P(observation | hypothesis, action).
     confidence : float, default=0.99
-        Stop once the top posterior reaches this.
+        Stop once the top posterior reaches this. The answer is ``None``
+        ("unidentified") whenever the budget runs out first, so the level must
+        be reachable with the evidence a grasp carries: with Lidstone
+        smoothing ``alpha`` over K clusters and n training repeats, one
+        observation has a likelihood of at most (n + alpha) / (n + alpha K)
+        (about 0.72 for alpha = 0.5, K = 13, n = 15) and a likelihood ratio of at
+        most (n + alpha) / alpha against a hypothesis that never showed it.
+        On small datasets a lower level or smaller ``alpha`` is needed;
+        :meth:`hapnb.descriptions.GraspDescriber.likelihood` and
+        :func:`hapnb.descriptions.identify_held_out` choose theirs for that.
     groups : ndarray of shape (n_hypotheses,), optional
         Hypotheses that count as one answer (e.g. symmetric repeats); the
         confidence applies to the summed posterior of a group.
+    allows_repeats : bool, default=True
+        Whether :func:`run` may choose an action again. Right when every
+        measurement is a fresh draw (a new grasp of the object); wrong when a
+        repeat re-reads the same recorded grasp (one held-out grasp per pose):
+        the same evidence would then be counted twice. Pass ``False`` there.
     """
 
     likelihood: np.ndarray
