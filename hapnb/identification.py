@@ -28,6 +28,7 @@ Two details the paper leaves open are fixed here:
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -36,7 +37,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
-from .information import choose_pose_ig
+from .information import choose_pose_ig, encode_labels
 from .strategies import EliminationIdentifier, run
 
 __all__ = [
@@ -129,12 +130,14 @@ def exact_measure(labels: npt.ArrayLike) -> Measure:
     Returns
     -------
     callable
-        ``measure(object_index, pose_index) -> cluster``.
+        ``measure(object_index, pose_index) -> cluster``: the label itself,
+        unchanged (a float or string label is not truncated to an int).
     """
-    table = np.asarray(labels)
+    table = _check_labels(labels)
 
     def measure(obj: int, pose: int) -> int:
-        return int(table[obj, pose])
+        value = table[obj, pose]
+        return value.item() if hasattr(value, "item") else value
 
     return measure
 
@@ -145,7 +148,23 @@ def _check_labels(labels: npt.ArrayLike) -> np.ndarray:
         raise ValueError(
             f"labels must be a non-empty 2-D (objects x poses) table; got shape {table.shape}"
         )
+    encode_labels(table)  # refuses missing labels and values that cannot be compared
     return table
+
+
+def _check_count(name: str, value: object) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral) or value < 1:
+        raise ValueError(f"{name} must be an integer >= 1; got {value!r}")
+    return int(value)
+
+
+def _check_rng(rng: object) -> np.random.Generator:
+    if not isinstance(rng, np.random.Generator):
+        raise TypeError(
+            f"rng must be a numpy.random.Generator (np.random.default_rng(seed)); "
+            f"got {type(rng).__name__}"
+        )
+    return rng
 
 
 def identify(
@@ -183,9 +202,18 @@ def identify(
     """
     table = _check_labels(labels)
     n_objects, n_poses = table.shape
-    if not 0 <= truth < n_objects:
-        raise ValueError(f"truth must be a row index in 0..{n_objects - 1}; got {truth}")
-    budget = n_poses if max_grasps is None else min(max_grasps, n_poses)
+    if (
+        isinstance(truth, bool)
+        or not isinstance(truth, numbers.Integral)
+        or not 0 <= truth < n_objects
+    ):
+        raise ValueError(f"truth must be a row index in 0..{n_objects - 1}; got {truth!r}")
+    _check_rng(rng)
+    if not callable(measure):
+        raise TypeError(f"measure must be callable (obj, pose) -> cluster; got {measure!r}")
+    if not callable(policy):
+        raise TypeError(f"policy must be callable; got {type(policy).__name__}")
+    budget = n_poses if max_grasps is None else min(_check_count("max_grasps", max_grasps), n_poses)
     result = run(
         EliminationIdentifier(table),
         _LabelPolicy(policy, table),
@@ -214,11 +242,22 @@ class _LabelPolicy:
 def _object_rows(n_objects: int, objects: Sequence[int] | None) -> list[int]:
     if objects is None:
         return list(range(n_objects))
-    rows = [int(o) for o in objects]
+    rows = list(objects)
+    kinds = [o for o in rows if isinstance(o, bool) or not isinstance(o, numbers.Integral)]
+    if kinds:
+        raise ValueError(f"objects must be row indices (integers); got {kinds[0]!r}")
+    rows = [int(o) for o in rows]
     bad = [o for o in rows if not 0 <= o < n_objects]
     if bad:
         raise ValueError(f"object row index {bad[0]} outside 0..{n_objects - 1}")
     return rows
+
+
+def _names(n_objects: int, object_names: Sequence[object] | None) -> list[object]:
+    names = list(range(n_objects)) if object_names is None else list(object_names)
+    if len(names) != n_objects:
+        raise ValueError(f"object_names has {len(names)} names for {n_objects} objects (rows)")
+    return names
 
 
 def accuracy_evaluation(
@@ -253,9 +292,9 @@ def accuracy_evaluation(
         ``misidentified``, ``unidentified`` (fractions), ``mean_grasps``.
     """
     table = _check_labels(labels)
-    if n_trials < 1:
-        raise ValueError(f"n_trials must be at least 1; got {n_trials}")
-    names = list(range(table.shape[0])) if object_names is None else list(object_names)
+    n_trials = _check_count("n_trials", n_trials)
+    _check_rng(rng)
+    names = _names(table.shape[0], object_names)
     rows = []
     for obj in _object_rows(table.shape[0], objects):
         runs = [identify(table, obj, measure, policy, rng) for _ in range(n_trials)]
@@ -310,9 +349,10 @@ def efficiency_evaluation(
         ``attempts``.
     """
     table = _check_labels(labels)
-    if n_trials < 1:
-        raise ValueError(f"n_trials must be at least 1; got {n_trials}")
-    names = list(range(table.shape[0])) if object_names is None else list(object_names)
+    n_trials = _check_count("n_trials", n_trials)
+    _check_rng(rng)
+    names = _names(table.shape[0], object_names)
+    max_attempts = _check_count("max_attempts", max_attempts)
     rows = []
     for obj in _object_rows(table.shape[0], objects):
         for trial in range(n_trials):
