@@ -23,6 +23,7 @@ import numpy.typing as npt
 from .information import encode_labels
 
 __all__ = [
+    "MAX_OPTIMAL_STATES",
     "OptimalPolicy",
     "expected_random_grasps",
     "optimal_policy",
@@ -187,12 +188,15 @@ class OptimalPolicy:
         return self.tree.get(key)
 
 
-def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
+#: Default limit on the candidate sets :func:`optimal_policy` may visit (a few seconds' work).
+MAX_OPTIMAL_STATES = 200_000
+
+
+def optimal_policy(labels: npt.ArrayLike, *, max_states: int = MAX_OPTIMAL_STATES) -> OptimalPolicy:
     """Find the adaptive policy with the least average number of grasps.
 
-    Dynamic programming over candidate sets with memoisation. For a set S of
-    candidates, the cost is the total number of grasps summed over its
-    objects:
+    Dynamic programming over candidate sets. For a set S of candidates, the
+    cost is the total number of grasps summed over its objects:
 
         cost(S) = 0                                       if |S| <= 1,
         cost(S) = |S| + min_p sum_{c} cost(S_{p,c})       otherwise,
@@ -205,15 +209,31 @@ def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
     (objects with equal descriptions) costs nothing more and is reported in
     ``unresolved``.
 
+    The reachable sets are first enumerated breadth first (no recursion), and
+    the search is refused as soon as there are more than ``max_states`` of them:
+    their number can grow as 2^n_objects (an identity table reaches every
+    subset), and the work is about n_states x n_poses. The costs are then
+    filled in from the smallest sets up.
+
     Parameters
     ----------
     labels : array-like of shape (n_objects, n_poses)
         The object descriptions.
+    max_states : int, default=200_000
+        Most candidate sets to search (:data:`MAX_OPTIMAL_STATES`).
 
     Returns
     -------
     OptimalPolicy
+
+    Raises
+    ------
+    ValueError
+        If the table reaches more than ``max_states`` candidate sets, or the
+        labels are not a valid table (see :func:`hapnb.information.encode_labels`).
     """
+    if isinstance(max_states, bool) or not isinstance(max_states, int) or max_states < 1:
+        raise ValueError(f"max_states must be an integer >= 1; got {max_states!r}")
     codes, _ = encode_labels(labels)
     n_objects, n_poses = codes.shape
     pose_classes: list[list[int]] = []
@@ -223,32 +243,47 @@ def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
             classes[code] = classes.get(code, 0) | (1 << obj)
         pose_classes.append(list(classes.values()))
 
+    full = (1 << n_objects) - 1
+    # Breadth-first enumeration of the reachable sets with two or more candidates.
+    seen = {full} if n_objects > 1 else set()
+    frontier = list(seen)
+    while frontier:
+        nxt = []
+        for state in frontier:
+            for classes in pose_classes:
+                parts = [state & m for m in classes if state & m]
+                if len(parts) < 2:
+                    continue
+                for part in parts:
+                    if part & (part - 1) and part not in seen:
+                        seen.add(part)
+                        nxt.append(part)
+            if len(seen) > max_states:
+                raise ValueError(
+                    f"optimal_policy: the {n_objects} x {n_poses} table reaches more than "
+                    f"{max_states:,} candidate sets (the exhaustive search grows up to "
+                    f"2^{n_objects} sets x {n_poses} poses); pass max_states= to search anyway, "
+                    "or use fewer objects or poses"
+                )
+        frontier = nxt
+
     memo: dict[int, int] = {}
     tree: dict[int, int] = {}
-
-    def cost(state: int) -> int:
-        if state & (state - 1) == 0:  # zero or one candidate
-            return 0
-        if state in memo:
-            return memo[state]
+    for state in sorted(seen, key=int.bit_count):  # subsets before the sets they split
         best, best_pose = None, None
         size = state.bit_count()
         for pose, classes in enumerate(pose_classes):
             parts = [state & m for m in classes if state & m]
             if len(parts) < 2:
                 continue
-            total = size + sum(cost(part) for part in parts)
+            total = size + sum(memo.get(part, 0) for part in parts)
             if best is None or total < best:
                 best, best_pose = total, pose
-        if best is None:
-            memo[state] = 0
-            return 0
-        memo[state] = best
-        tree[state] = best_pose  # type: ignore[assignment]
-        return best
+        memo[state] = 0 if best is None else best
+        if best_pose is not None:
+            tree[state] = best_pose
 
-    full = (1 << n_objects) - 1
-    total = cost(full)
+    total = memo.get(full, 0)
     grasps = np.zeros(n_objects, dtype=np.int64)
     unresolved: list[int] = []
     stack = [(full, 0)]
