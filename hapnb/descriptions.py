@@ -17,7 +17,14 @@ paper's three steps on a grasp table (:mod:`hapnb.schema`):
    plain min-max normalisation does.
 2. **K-means** (section 2.1.2) over all normalised grasps of all poses of all
    objects, with K chosen by the elbow method made deterministic by
-   :func:`elbow_k`.
+   :func:`elbow_k`. By default the inertia curve is searched coarse to fine
+   (about a dozen K spread geometrically over ``k_range``, then every K
+   between the two coarse neighbours of the coarse elbow, one K-means start
+   per K on the curve); ``elbow_search="full"`` fits every K with ``n_init``
+   starts, as before. The elbow is relative to the range tried: the chord of
+   :func:`elbow_k` joins the curve's two ends, so the chosen K depends on
+   ``k_range``'s upper end (a larger upper end usually gives a larger K); the
+   range tried is kept in ``inertia_curve_``.
 3. **Object descriptions** (section 2.1.3): for each (object, pose) the
    cluster most of its repeats fall into. Every (object, pose) whose repeats
    fall into more than one cluster is listed in ``split_poses_`` (the paper
@@ -25,14 +32,26 @@ paper's three steps on a grasp table (:mod:`hapnb.schema`):
    description in ``duplicate_descriptions_`` (they cannot be told apart).
 
 Cluster ids are made canonical: numbered 0, 1, ... in order of first
-appearance along the sorted objects, poses and trials, so that the descriptions do not
-depend on the arbitrary labels K-means returns.
+appearance along the sorted objects, poses and trials, so that the descriptions
+do not depend on the arbitrary labels K-means returns nor on the row order.
+The columns of ``descriptions_`` (and the likelihood's pose axis) keep the
+order in which the poses first appear in the table, which for a table from
+:func:`hapnb.grasp_io.load_grasp_table` is the file's order.
+
+From descriptions to identification: :meth:`GraspDescriber.likelihood` turns
+the training grasps' clusters into the measurement model of
+:class:`hapnb.strategies.BayesIdentifier`, and :func:`identify_held_out` and
+:func:`identify_object` identify objects from new grasps by name, with hard
+elimination and the IG pose choice (Algorithm 1) or the Bayesian posterior
+with the EIG pose choice.
 """
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Sequence
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
@@ -43,10 +62,32 @@ from sklearn.preprocessing import MinMaxScaler
 from sklearn.utils.validation import check_is_fitted
 from tqdm.auto import tqdm
 
-from .identification import identify, ig_policy
-from .schema import validate_grasp_frame
+from .schema import _show, validate_grasp_frame
+from .strategies import (
+    BayesIdentifier,
+    EIGPolicy,
+    EliminationIdentifier,
+    IGPolicy,
+    learn_likelihood,
+    run,
+)
 
-__all__ = ["GraspDescriber", "elbow_k", "identify_held_out"]
+__all__ = [
+    "DEFAULT_CONFIDENCE",
+    "STRATEGIES",
+    "GraspDescriber",
+    "elbow_k",
+    "identify_held_out",
+    "identify_object",
+]
+
+#: The identification strategies of :func:`identify_held_out` and :func:`identify_object`.
+STRATEGIES = ("elimination+ig", "bayes+eig")
+Strategy = Literal["elimination+ig", "bayes+eig"]
+
+#: Posterior level at which the Bayesian identification stops (a choice, see
+#: :func:`identify_held_out`; :class:`~hapnb.strategies.BayesIdentifier` itself defaults to 0.99).
+DEFAULT_CONFIDENCE = 0.95
 
 
 def elbow_k(ks: Sequence[int], inertias: Sequence[float]) -> int:
@@ -115,7 +156,13 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         K, or ``"elbow"`` to choose it with :func:`elbow_k` over ``k_range``.
     k_range : (int, int), default=(2, 80)
         Smallest and largest K tried by the elbow method (capped at the number
-        of distinct grasps).
+        of distinct grasps). The chosen K depends on both ends (see the module
+        notes).
+    elbow_search : {"coarse-to-fine", "full"}, default="coarse-to-fine"
+        How the inertia curve is sampled: a geometric grid, then every K around
+        its elbow, with one K-means start per K; or every K in ``k_range`` with
+        ``n_init`` starts (the slower search of earlier versions). The final
+        K-means always uses ``n_init`` starts.
     sensor_columns : sequence of str, optional
         Sensor columns of the grasp tables; by default every column but
         ``object``, ``pose``, ``trial``, ``height`` and ``angle``.
@@ -128,9 +175,9 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         Leave out columns whose within-(object, pose) variance exceeds this
         share of their total variance; ``None`` keeps them all.
     n_init : int, default=4
-        K-means restarts per K.
+        K-means restarts of the final fit (and per K with ``elbow_search="full"``).
     random_state : int, default=0
-        Seed of K-means.
+        Seed of K-means (0 .. 2**32 - 1).
     progress : bool, default=True
         Show a progress bar over the K tried.
 
@@ -180,6 +227,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         *,
         n_clusters: int | str = "elbow",
         k_range: tuple[int, int] = (2, 80),
+        elbow_search: str = "coarse-to-fine",
         sensor_columns: Sequence[str] | None = None,
         unique_descriptions: bool = False,
         max_noise_share: float | None = 0.5,
@@ -189,6 +237,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
     ) -> None:
         self.n_clusters = n_clusters
         self.k_range = k_range
+        self.elbow_search = elbow_search
         self.sensor_columns = sensor_columns
         self.unique_descriptions = unique_descriptions
         self.max_noise_share = max_noise_share
@@ -211,6 +260,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         """
         if not isinstance(X, pd.DataFrame):
             raise TypeError(f"fit needs a grasp table (DataFrame); got {type(X).__name__}")
+        self._check_params()
         sensors = validate_grasp_frame(X, sensor_columns=self.sensor_columns)
         values = X[sensors].to_numpy(dtype=float)
         constant = np.ptp(values, axis=0) == 0
@@ -250,12 +300,11 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                     f"the elbow method needs at least 3 values of K; k_range {self.k_range} "
                     f"with {n_distinct} distinct grasps leaves {max(hi - lo + 1, 0)}"
                 )
-            ks = list(range(lo, hi + 1))
-            inertias = []
-            for k in tqdm(ks, desc="K-means for the elbow", disable=not self.progress):
-                inertias.append(self._kmeans(k).fit(features).inertia_)
-            self.inertia_curve_ = pd.DataFrame({"k": ks, "inertia": inertias})
-            self.n_clusters_ = self.elbow_k_ = elbow_k(ks, inertias)
+            curve = self._inertia_curve(features, lo, hi)
+            self.inertia_curve_ = pd.DataFrame(
+                {"k": list(curve), "inertia": list(curve.values())}
+            )
+            self.n_clusters_ = self.elbow_k_ = elbow_k(list(curve), list(curve.values()))
         else:
             self.elbow_k_ = None
             k = int(self.n_clusters)
@@ -265,9 +314,20 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                 )
             self.n_clusters_ = k
         k_max = min(self.k_range[1], n_distinct)
-        # Canonical ids follow the (object, pose, trial) order, not the file's row order.
+        # Canonical ids follow the sorted (object, pose, trial) order, not the row order,
+        # so they do not depend on how the rows are shuffled; the columns of
+        # descriptions_ keep the order in which the poses first appear.
+        self._poses = list(pd.unique(X["pose"]))
+        self._train_keys = X[["object", "pose"]].reset_index(drop=True)
         keys = X[["object", "pose", "trial"]].reset_index(drop=True)
-        row_order = keys.sort_values(["object", "pose", "trial"], kind="stable").index.to_numpy()
+        try:
+            row_order = keys.sort_values(["object", "pose", "trial"], kind="stable").index
+        except TypeError as err:
+            raise ValueError(
+                "object, pose and trial values must each be of one sortable kind "
+                "(e.g. all numbers or all strings)"
+            ) from err
+        row_order = row_order.to_numpy()
         while True:
             self.kmeans_ = self._kmeans(self.n_clusters_).fit(features)
             self.labels_, self._label_map = _canonical(self.kmeans_.labels_, row_order)
@@ -280,8 +340,80 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                 return self
             self.n_clusters_ += 1
 
-    def _kmeans(self, k: int) -> KMeans:
-        return KMeans(n_clusters=k, n_init=self.n_init, random_state=self.random_state)
+    def _kmeans(self, k: int, n_init: int | None = None) -> KMeans:
+        return KMeans(
+            n_clusters=k, n_init=self.n_init if n_init is None else n_init,
+            random_state=self.random_state,
+        )
+
+    def _check_params(self) -> None:
+        k = self.n_clusters
+        if not (
+            k == "elbow" or (isinstance(k, numbers.Integral) and not isinstance(k, bool) and k >= 1)
+        ):
+            raise ValueError(f'n_clusters must be "elbow" or an integer >= 1; got {k!r}')
+        kr = self.k_range
+        if (
+            not isinstance(kr, tuple | list)
+            or len(kr) != 2
+            or not all(isinstance(v, numbers.Integral) and not isinstance(v, bool) for v in kr)
+            or not 1 <= kr[0] < kr[1]
+        ):
+            raise ValueError(f"k_range must be two integers (lo, hi) with 1 <= lo < hi; got {kr!r}")
+        if self.elbow_search not in ("coarse-to-fine", "full"):
+            raise ValueError(
+                f'elbow_search must be "coarse-to-fine" or "full"; got {self.elbow_search!r}'
+            )
+        n = self.n_init
+        if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+            raise ValueError(f"n_init must be an integer >= 1; got {n!r}")
+        r = self.random_state
+        if isinstance(r, bool) or not isinstance(r, numbers.Integral) or not 0 <= r < 2**32:
+            raise ValueError(f"random_state must be an integer in 0 .. 2**32 - 1; got {r!r}")
+        m = self.max_noise_share
+        if m is not None and (
+            isinstance(m, bool) or not isinstance(m, numbers.Real) or not 0 < m <= 1
+        ):
+            raise ValueError(f"max_noise_share must be None or a number in (0, 1]; got {m!r}")
+        if isinstance(self.sensor_columns, str):
+            raise TypeError(
+                f"sensor_columns must be a list of column names, not the string "
+                f"{self.sensor_columns!r}"
+            )
+
+    def _inertia_curve(self, features: np.ndarray, lo: int, hi: int) -> dict[int, float]:
+        """Inertia at the K the elbow search samples, by K (sorted)."""
+        if self.elbow_search == "full":
+            ks = list(range(lo, hi + 1))
+            return {
+                k: self._kmeans(k).fit(features).inertia_
+                for k in tqdm(ks, desc="K-means for the elbow", disable=not self.progress)
+            }
+        curve: dict[int, float] = {}
+        bar = tqdm(desc="K-means for the elbow (coarse to fine)", disable=not self.progress)
+
+        def sample(ks: Sequence[int]) -> None:
+            for k in ks:
+                if k not in curve:
+                    curve[k] = self._kmeans(k, n_init=1).fit(features).inertia_
+                    bar.update()
+
+        sample(sorted({int(k) for k in np.round(np.geomspace(lo, hi, 12))} | {lo, hi}))
+        refined: set[int] = set()
+        while True:  # refine around the elbow until it sits among sampled neighbours
+            ks = sorted(curve)
+            best = elbow_k(ks, [curve[k] for k in ks])
+            if best in refined:
+                break
+            refined.add(best)
+            i = ks.index(best)
+            left, right = ks[max(i - 1, 0)], ks[min(i + 1, len(ks) - 1)]
+            new = [k for k in range(left + 1, right) if k not in curve]
+            if not new:
+                break
+            sample(new)
+        bar.close()
+        return dict(sorted(curve.items()))
 
     def _describe(self, X: pd.DataFrame) -> None:
         grasps = X[["object", "pose"]].assign(cluster=self.labels_)
@@ -302,6 +434,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                     }
                 )
         table = pd.Series(rows).unstack()  # noqa: PD010 - a Series of (object, pose) keys
+        table = table[self._poses]  # the poses in the table's order
         table.index.name, table.columns.name = "object", "pose"
         self.descriptions_ = table.astype(int)
         self.split_poses_ = pd.DataFrame(
@@ -318,14 +451,24 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
             missing = [c for c in self.feature_columns_ if c not in X.columns]
             if missing:
                 raise ValueError(f"grasps lack the sensor column(s) {missing} seen in fit")
-            values = X[self.feature_columns_].to_numpy(dtype=float)
+            try:
+                values = X[self.feature_columns_].to_numpy(dtype=float)
+            except (TypeError, ValueError):
+                bad = [
+                    c for c in self.feature_columns_
+                    if pd.to_numeric(X[c], errors="coerce").isna().any()
+                ]
+                raise ValueError(f"sensor column(s) {bad} hold non-numeric values") from None
         else:
-            arr = np.asarray(X, dtype=float)
+            try:
+                arr = np.asarray(X, dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError("grasps must be numeric sensor values") from None
             arr = arr.reshape(1, -1) if arr.ndim == 1 else arr
-            if arr.shape[1] != len(self.feature_columns_):
+            if arr.ndim != 2 or arr.shape[1] != len(self.feature_columns_):
                 raise ValueError(
                     f"expected {len(self.feature_columns_)} feature columns "
-                    f"({self.feature_columns_[:3]}...); got {arr.shape[1]}"
+                    f"({self.feature_columns_[:3]}...); got shape {arr.shape}"
                 )
             values = arr
         if not np.isfinite(values).all():
@@ -345,6 +488,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         -------
         ndarray of shape (n_grasps,)
         """
+        check_is_fitted(self, "kmeans_")
         return self._label_map[self.kmeans_.predict(self._features(X))]
 
     def transform(self, X: pd.DataFrame | npt.ArrayLike) -> np.ndarray:
@@ -356,11 +500,188 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         return self.fit(X).labels_
 
 
-def identify_held_out(describer: GraspDescriber, grasps: pd.DataFrame) -> pd.DataFrame:
-    """Identify each object from held-out grasps with Algorithm 1 on the fitted descriptions.
+    def likelihood(self, alpha: float | None = None) -> np.ndarray:
+        """The measurement model of :class:`hapnb.strategies.BayesIdentifier` from the fit.
+
+        P(cluster | object, pose) from the clusters of the training grasps
+        (``labels_``), Lidstone-smoothed by
+        :func:`hapnb.strategies.learn_likelihood` for each (object, pose) with
+        its own number of trials (counts may differ).
+
+        Parameters
+        ----------
+        alpha : float, optional
+            Pseudo-count per (object, pose, cluster). By default ``1 / K``
+            (Perks' prior): one pseudo-observation per (object, pose) spread
+            over the K clusters, so the smoothing does not grow with K. (With
+            ``learn_likelihood``'s 0.5, K = 13 clusters and 15 repeats, no
+            observation gets more than 0.72, and a confidence of 0.99 is
+            rarely reached in a few grasps.)
+
+        Returns
+        -------
+        ndarray of shape (n_poses, n_objects, n_clusters_)
+            Poses and objects in ``descriptions_`` order; rows sum to 1.
+        """
+        check_is_fitted(self, "descriptions_")
+        k = self.n_clusters_
+        alpha = 1.0 / k if alpha is None else alpha
+        if isinstance(alpha, bool) or not isinstance(alpha, numbers.Real) or not alpha > 0:
+            raise ValueError(f"alpha must be a number > 0; got {alpha!r}")
+        objects = list(self.descriptions_.index)
+        poses = list(self.descriptions_.columns)
+        out = np.empty((len(poses), len(objects), k))
+        groups = self._train_keys.assign(cluster=self.labels_).groupby(
+            ["object", "pose"], sort=False
+        )["cluster"]
+        for (obj, pose), clusters in groups:
+            obs = clusters.to_numpy().reshape(1, 1, -1)
+            out[poses.index(pose), objects.index(obj)] = learn_likelihood(obs, k, float(alpha))[0, 0]
+        return out
+
+    def fit_predict(self, X: pd.DataFrame, y: Any = None, **kwargs: Any) -> np.ndarray:  # noqa: ARG002
+        """Fit, then return the canonical cluster of every grasp of ``X``."""
+        return self.fit(X).labels_
+
+
+def _check_strategy(strategy: str) -> str:
+    if not isinstance(strategy, str) or strategy.lower() not in STRATEGIES:
+        raise ValueError(f"strategy must be one of {STRATEGIES}; got {strategy!r}")
+    return strategy.lower()
+
+
+def _one_grasp_per_pose(
+    describer: GraspDescriber, grasps: pd.DataFrame, what: str
+) -> dict[object, int]:
+    """The cluster of each pose's single grasp, keyed by pose (unknown poses refused)."""
+    poses = list(describer.descriptions_.columns)
+    if "pose" not in grasps.columns:
+        raise ValueError(f"{what} have no 'pose' column")
+    unknown = [p for p in pd.unique(grasps["pose"]) if p not in poses]
+    if unknown:
+        raise ValueError(f"{what}: pose {_show(unknown[0])} was not in the fitted table {poses}")
+    twice = grasps["pose"].duplicated()
+    if twice.any():
+        raise ValueError(
+            f"{what} have more than one grasp at pose {_show(grasps.loc[twice, 'pose'].iloc[0])}"
+        )
+    clusters = describer.predict(grasps)
+    return dict(zip(grasps["pose"], clusters.tolist(), strict=True))
+
+
+def _strategy_parts(
+    describer: GraspDescriber, strategy: str, confidence: float, alpha: float | None
+) -> tuple[Any, Any]:
+    if strategy == "elimination+ig":
+        labels = describer.descriptions_.to_numpy()
+        return EliminationIdentifier(labels), IGPolicy(labels)
+    likelihood = describer.likelihood(alpha)
+    identifier = BayesIdentifier(likelihood, confidence=confidence, allows_repeats=False)
+    return identifier, EIGPolicy(likelihood)
+
+
+@dataclass
+class _Restricted:
+    """A policy that never chooses a pose without a grasp to read."""
+
+    policy: Any
+    mask: np.ndarray
+
+    def choose(
+        self, identifier: Any, available: np.ndarray, rng: np.random.Generator
+    ) -> int | None:
+        return self.policy.choose(identifier, available & self.mask, rng)
+
+
+def _identify_one(
+    describer: GraspDescriber,
+    by_pose: dict[object, int],
+    parts: tuple[Any, Any],
+    truth: int,
+) -> dict[str, Any]:
+    objects = list(describer.descriptions_.index)
+    poses = list(describer.descriptions_.columns)
+    available = [p in by_pose for p in poses]
+
+    def measure(_truth: int, pose: int) -> int:
+        return by_pose[poses[pose]]
+
+    identifier, policy = parts
+    mask = np.array(available)
+    result = run(
+        identifier,
+        _Restricted(policy, mask),
+        measure,
+        truth,
+        np.random.default_rng(0),
+        n_actions=len(poses),
+        budget=int(mask.sum()),
+    )
+    return {
+        "predicted": None if result.answer is None else objects[result.answer],
+        "grasps": result.grasps,
+        "poses": "-".join(str(poses[p]) for p in result.actions),
+    }
+
+
+def identify_object(
+    describer: GraspDescriber,
+    grasps: pd.DataFrame,
+    *,
+    strategy: Strategy = "elimination+ig",
+    confidence: float = DEFAULT_CONFIDENCE,
+    alpha: float | None = None,
+) -> dict[str, Any]:
+    """Identify one unknown object from its grasps, by name.
+
+    Parameters
+    ----------
+    describer : GraspDescriber
+        Fitted on the known objects.
+    grasps : DataFrame
+        At most one grasp per pose of the unknown object (a ``pose`` column and
+        the fitted sensor columns; any ``object`` column is ignored). The
+        strategy chooses the poses; poses without a grasp are never chosen.
+    strategy : {"elimination+ig", "bayes+eig"}
+        Hard elimination with the IG pose choice (Algorithm 1), or the
+        Bayesian posterior (:meth:`GraspDescriber.likelihood`) with the EIG
+        pose choice, without repeats (a recorded grasp read twice is not new
+        evidence), stopping at ``confidence``.
+    confidence : float, default=0.95
+        Posterior level at which the Bayesian identification stops.
+    alpha : float, optional
+        Smoothing of the likelihood (default ``1 / K``).
+
+    Returns
+    -------
+    dict
+        ``predicted`` (an object name of ``descriptions_.index``, or None for
+        "unidentified"), ``grasps`` (how many were used) and ``poses`` (joined
+        by ``-``, in the order grasped).
+    """
+    check_is_fitted(describer, "descriptions_")
+    strategy = _check_strategy(strategy)
+    if not isinstance(grasps, pd.DataFrame):
+        raise TypeError(f"grasps must be a DataFrame; got {type(grasps).__name__}")
+    by_pose = _one_grasp_per_pose(describer, grasps, "the grasps")
+    parts = _strategy_parts(describer, strategy, confidence, alpha)
+    return _identify_one(describer, by_pose, parts, -1)
+
+
+def identify_held_out(
+    describer: GraspDescriber,
+    grasps: pd.DataFrame,
+    *,
+    strategy: Strategy = "elimination+ig",
+    objects: Sequence[object] | None = None,
+    confidence: float = DEFAULT_CONFIDENCE,
+    alpha: float | None = None,
+) -> pd.DataFrame:
+    """Identify each object from its held-out grasps, names in and names out.
 
     The measurement at a pose is the cluster of that object's held-out grasp
-    at that pose (one grasp per (object, pose)).
+    at that pose (one grasp per (object, pose), e.g. the test part of
+    :func:`hapnb.grasp_io.split_last_trial`).
 
     Parameters
     ----------
@@ -368,46 +689,73 @@ def identify_held_out(describer: GraspDescriber, grasps: pd.DataFrame) -> pd.Dat
         Fitted on the other trials.
     grasps : DataFrame
         One grasp per (object, pose) of the fitted objects and poses.
+    strategy : {"elimination+ig", "bayes+eig"}
+        As for :func:`identify_object`.
+    objects : sequence, optional
+        Names of the objects to identify (values of ``descriptions_.index``);
+        all by default.
+    confidence : float, default=0.95
+        Bayesian stopping level. A choice, not the 0.99 of
+        :class:`~hapnb.strategies.BayesIdentifier`: on a file of a few poses
+        and tens of repeats, one grasp moves the posterior by a likelihood
+        ratio of at most (n + alpha) / alpha, and the identification has only
+        as many grasps as poses (no repeats), so 0.99 leaves many objects
+        "unidentified" that the posterior already ranks first.
+    alpha : float, optional
+        Smoothing of the likelihood (default ``1 / K``, see
+        :meth:`GraspDescriber.likelihood`).
 
     Returns
     -------
     DataFrame
-        One row per object: ``object``, ``grasps``, ``outcome``, ``predicted``
-        and ``poses`` (the poses grasped, joined by ``-``).
+        One row per object: ``object``, ``strategy``, ``grasps``, ``outcome``
+        (correct / misidentified / unidentified), ``predicted`` and ``poses``
+        (the poses grasped, joined by ``-``).
 
     Raises
     ------
     ValueError
-        If an (object, pose) has no held-out grasp or more than one.
+        If an (object, pose) has no held-out grasp or more than one, an object
+        or pose was not fitted, or an argument is invalid, naming it.
     """
-
     check_is_fitted(describer, "descriptions_")
-    objects = list(describer.descriptions_.index)
+    strategy = _check_strategy(strategy)
+    if not isinstance(grasps, pd.DataFrame):
+        raise TypeError(f"grasps must be a DataFrame; got {type(grasps).__name__}")
+    missing_cols = [c for c in ("object", "pose") if c not in grasps.columns]
+    if missing_cols:
+        raise ValueError(f"held-out grasps lack column(s) {missing_cols}")
+    fitted = list(describer.descriptions_.index)
     poses = list(describer.descriptions_.columns)
-    counts = grasps.groupby(["object", "pose"]).size()
+    names = fitted if objects is None else list(objects)
+    unknown = [o for o in names if o not in fitted]
+    if unknown:
+        raise ValueError(f"object {_show(unknown[0])} was not in the fitted table {fitted}")
+    strangers = [o for o in pd.unique(grasps["object"]) if o not in fitted]
+    if strangers:
+        raise ValueError(
+            f"held-out grasps of object {_show(strangers[0])}, which was not fitted {fitted}"
+        )
+    counts = grasps.groupby(["object", "pose"], sort=False).size()
     if (counts > 1).any():
         obj, pose = counts[counts > 1].index[0]
-        raise ValueError(f"object {obj!r} has more than one held-out grasp at pose {pose!r}")
-    clusters = grasps.assign(cluster=describer.predict(grasps)).set_index(["object", "pose"])[
-        "cluster"
-    ]
-    missing = [(o, p) for o in objects for p in poses if (o, p) not in clusters.index]
-    if missing:
-        raise ValueError(f"no held-out grasp of object {missing[0][0]!r} at pose {missing[0][1]!r}")
-    table = np.array([[clusters[(o, p)] for p in poses] for o in objects])
-    labels = describer.descriptions_.to_numpy()
+        raise ValueError(
+            f"object {_show(obj)} has {counts.max()} held-out grasps at pose {_show(pose)}; "
+            "one per (object, pose) is needed (split_last_trial holds out each pair's last trial)"
+        )
+    parts = _strategy_parts(describer, strategy, confidence, alpha)
     rows = []
-    for i, obj in enumerate(objects):
-        run = identify(
-            labels, i, lambda o, p: int(table[o, p]), ig_policy, np.random.default_rng(0)
-        )
-        rows.append(
-            {
-                "object": obj,
-                "grasps": run.grasps,
-                "outcome": run.outcome,
-                "predicted": None if run.prediction is None else objects[run.prediction],
-                "poses": "-".join(str(poses[p]) for p in run.poses),
-            }
-        )
-    return pd.DataFrame(rows)
+    for name in names:
+        own = grasps[grasps["object"] == name]
+        by_pose = _one_grasp_per_pose(describer, own, f"held-out grasps of object {_show(name)}")
+        lacking = [p for p in poses if p not in by_pose]
+        if lacking:
+            raise ValueError(
+                f"no held-out grasp of object {_show(name)} at pose {_show(lacking[0])}"
+            )
+        row = _identify_one(describer, by_pose, parts, fitted.index(name))
+        pred = row["predicted"]
+        outcome = "unidentified" if pred is None else ("correct" if pred == name else "misidentified")
+        rows.append({"object": name, "strategy": strategy, **row, "outcome": outcome})
+    columns = ["object", "strategy", "grasps", "outcome", "predicted", "poses"]
+    return pd.DataFrame(rows, columns=columns)

@@ -6,19 +6,98 @@ sensor. Columns may have other names in the file; say which is which and
 :func:`load_grasp_table` renames them to ``object``, ``pose`` and ``trial``.
 Every sensor column must be numeric and complete; every object must be
 grasped at the same poses, each at least twice (clustering needs repeats).
-The file is read, never written.
+Trial counts may differ between (object, pose) pairs: the loader says which
+differ (:class:`UnevenTrialsWarning`), and :func:`split_last_trial` holds out
+each pair's own last trial, whatever the counts. The file is read, never
+written.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
 import pandas as pd
 
-from .schema import validate_grasp_frame
+from .schema import _show, validate_grasp_frame
 
-__all__ = ["load_grasp_table"]
+__all__ = ["UnevenTrialsWarning", "load_grasp_table", "split_last_trial", "uneven_trials"]
+
+
+class UnevenTrialsWarning(UserWarning):
+    """Some (object, pose) pairs have more or fewer trials than the others."""
+
+
+def _read(path: Path, sep: str, encoding: str) -> pd.DataFrame:
+    suffix = path.suffix.lower()
+    name = str(path)
+    if suffix == ".csv":
+        if path.stat().st_size == 0:
+            raise ValueError(f"grasp table {name!r} is empty: the file has no content")
+        try:
+            frame = pd.read_csv(path, sep=sep, encoding=encoding)
+        except pd.errors.EmptyDataError:
+            raise ValueError(f"grasp table {name!r} is empty: no header, no rows") from None
+        except UnicodeDecodeError as err:
+            raise ValueError(
+                f"grasp table {name!r} is not valid {encoding} text (byte {err.start}); "
+                "pass encoding=, e.g. encoding='latin-1', or save the file as UTF-8"
+            ) from None
+        except pd.errors.ParserError as err:
+            raise ValueError(f"grasp table {name!r} is not a readable CSV: {err}") from None
+        if frame.shape[1] == 1:
+            header = str(frame.columns[0])
+            for other in (";", "\t", "|"):
+                if other != sep and other in header:
+                    raise ValueError(
+                        f"grasp table {name!r} reads as a single column {header[:60]!r}: "
+                        f"it looks separated by {other!r}; pass sep={other!r}"
+                    )
+        return frame
+    if suffix in (".parquet", ".pq"):
+        try:
+            return pd.read_parquet(path)
+        except ImportError as err:
+            raise ValueError(
+                "reading Parquet needs pyarrow: pip install pyarrow (or save the table as CSV)"
+            ) from err
+        except Exception as err:  # pyarrow raises its own types for damaged files
+            raise ValueError(
+                f"grasp table {name!r} is not a readable Parquet file ({type(err).__name__}: "
+                f"{str(err)[:200]})"
+            ) from None
+    raise ValueError(f"grasp table {name!r}: expected a .csv or .parquet file")
+
+
+def uneven_trials(grasps: pd.DataFrame) -> pd.DataFrame:
+    """The (object, pose) pairs whose number of trials differs from the most common one.
+
+    Parameters
+    ----------
+    grasps : DataFrame
+        A grasp table (columns ``object``, ``pose``, ``trial``).
+
+    Returns
+    -------
+    DataFrame
+        ``object``, ``pose``, ``trials`` and ``usual`` (the most common count,
+        ties to the smaller); empty when every pair has the same count.
+    """
+    counts = grasps.groupby(["object", "pose"], sort=False)["trial"].nunique()
+    usual = 0
+    if len(counts):
+        top = counts.value_counts()
+        usual = int(min(top[top == top.max()].index))
+    odd = counts[counts != usual]
+    return pd.DataFrame(
+        {
+            "object": odd.index.get_level_values(0),
+            "pose": odd.index.get_level_values(1),
+            "trials": odd.to_numpy(),
+            "usual": usual,
+        }
+    )
 
 
 def load_grasp_table(
@@ -29,6 +108,8 @@ def load_grasp_table(
     trial_col: str = "trial",
     sensor_columns: Sequence[str] | None = None,
     require_repeats: bool = True,
+    sep: str = ",",
+    encoding: str = "utf-8",
 ) -> pd.DataFrame:
     """Load and validate a grasp table from CSV or Parquet.
 
@@ -37,47 +118,67 @@ def load_grasp_table(
     path : str or Path
         ``.csv`` or ``.parquet`` file.
     object_col, pose_col, trial_col : str
-        The file's names for the object, pose and trial columns.
+        The file's names for the object, pose and trial columns (three
+        different columns).
     sensor_columns : sequence of str, optional
         The sensor columns; by default every other column (``height`` and
-        ``angle``, if present, are kept as pose information).
+        ``angle``, if present, are kept as pose information). They may not
+        include the object, pose or trial column.
     require_repeats : bool, default=True
         Refuse (object, pose) pairs with a single trial.
+    sep : str, default=","
+        CSV field separator (``";"`` for many European spreadsheets).
+    encoding : str, default="utf-8"
+        CSV text encoding.
 
     Returns
     -------
     DataFrame
         Columns ``object``, ``pose``, ``trial``, the optional pose columns and
-        the sensor columns (as floats), sorted by object, pose and trial.
+        the sensor columns (as floats), sorted by object, then pose in the
+        order the poses first appear in the file, then trial.
+
+    Warns
+    -----
+    UnevenTrialsWarning
+        If (object, pose) pairs have different numbers of trials, naming them
+        (see :func:`uneven_trials`).
 
     Raises
     ------
     FileNotFoundError
         If the file does not exist.
+    TypeError
+        If a column argument is not a string.
     ValueError
-        For an unknown format, an empty file, or any schema problem, with a
-        message that names it (see :func:`hapnb.schema.validate_grasp_frame`).
+        For an unknown format, an empty, undecodable or damaged file, a
+        separator that leaves one column, column arguments that name the same
+        column or clash with a column already called ``object``/``pose``/
+        ``trial``, or any schema problem, with a message that names it (see
+        :func:`hapnb.schema.validate_grasp_frame`).
     """
     path = Path(path)
+    if path.is_dir():
+        raise FileNotFoundError(f"grasp table {str(path)!r} is a folder, not a file")
     if not path.is_file():
         raise FileNotFoundError(f"grasp table {str(path)!r} does not exist")
-    suffix = path.suffix.lower()
-    if suffix == ".csv":
-        if path.stat().st_size == 0:
-            raise ValueError(f"grasp table {str(path)!r} is empty: the file has no content")
-        try:
-            frame = pd.read_csv(path)
-        except pd.errors.EmptyDataError:
-            raise ValueError(f"grasp table {str(path)!r} is empty: no header, no rows") from None
-    elif suffix in (".parquet", ".pq"):
-        try:
-            frame = pd.read_parquet(path)
-        except ImportError as err:
+    given = {"object_col": object_col, "pose_col": pose_col, "trial_col": trial_col}
+    for arg, value in given.items():
+        if not isinstance(value, str):
+            raise TypeError(f"{arg} must be a column name (str); got {value!r}")
+    if len(set(given.values())) < 3:
+        raise ValueError(f"object_col, pose_col and trial_col must name three columns; {given}")
+    if sensor_columns is not None:
+        if isinstance(sensor_columns, str):
+            raise TypeError(
+                f"sensor_columns must be a list of column names, not the string {sensor_columns!r}"
+            )
+        ids = [c for c in sensor_columns if c in given.values()]
+        if ids:
             raise ValueError(
-                "reading Parquet needs pyarrow: pip install pyarrow (or save the table as CSV)"
-            ) from err
-    else:
-        raise ValueError(f"grasp table {str(path)!r}: expected a .csv or .parquet file")
+                f"sensor_columns includes {ids}, which is the object, pose or trial column"
+            )
+    frame = _read(path, sep, encoding)
     renames = {object_col: "object", pose_col: "pose", trial_col: "trial"}
     missing = [name for name in renames if name not in frame.columns]
     if missing:
@@ -85,11 +186,90 @@ def load_grasp_table(
             f"grasp table {str(path)!r} is missing column(s) {missing}; "
             f"it has {list(frame.columns)}"
         )
+    for source, target in renames.items():
+        if source != target and target in frame.columns and target not in renames:
+            raise ValueError(
+                f"grasp table {str(path)!r} has a column {target!r} besides "
+                f"{source!r}, which was named as the {target} column; rename or drop one"
+            )
     frame = frame.rename(columns={k: v for k, v in renames.items() if k != v})
+    if sensor_columns is not None:
+        sensor_columns = [renames.get(c, c) for c in sensor_columns]
     sensors = validate_grasp_frame(
         frame, sensor_columns=sensor_columns, require_repeats=require_repeats
     )
     keep = ["object", "pose", "trial"] + [c for c in ("height", "angle") if c in frame.columns]
     out = frame[keep + [c for c in sensors if c not in keep]].copy()
     out[sensors] = out[sensors].astype(float)
-    return out.sort_values(["object", "pose", "trial"], kind="stable").reset_index(drop=True)
+    pose_order = {p: i for i, p in enumerate(pd.unique(out["pose"]))}
+    try:
+        out = out.assign(_pose_order=out["pose"].map(pose_order)).sort_values(
+            ["object", "_pose_order", "trial"], kind="stable"
+        )
+    except TypeError:
+        kinds = {
+            c: sorted({type(v).__name__ for v in out[c]})
+            for c in ("object", "trial")
+            if out[c].map(type).nunique() > 1
+        }
+        raise ValueError(
+            f"grasp table {str(path)!r}: column(s) mix kinds of values that cannot be "
+            f"sorted: {kinds}"
+        ) from None
+    out = out.drop(columns="_pose_order").reset_index(drop=True)
+    odd = uneven_trials(out)
+    if len(odd):
+        shown = ", ".join(
+            f"object {_show(r.object)} pose {_show(r.pose)}: {r.trials}"
+            for r in odd.head(5).itertuples()
+        )
+        more = f" and {len(odd) - 5} more" if len(odd) > 5 else ""
+        warnings.warn(
+            f"grasp table {str(path)!r}: trial counts differ; most (object, pose) pairs have "
+            f"{odd['usual'].iloc[0]} trials, but {shown}{more}. Hold out with "
+            "split_last_trial (each pair's own last trial).",
+            UnevenTrialsWarning,
+            stacklevel=2,
+        )
+    return out
+
+
+def split_last_trial(grasps: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Hold out each (object, pose)'s own last trial: training grasps and one test grasp each.
+
+    Works whatever the trial counts; the last trial is the largest ``trial``
+    value of that pair.
+
+    Parameters
+    ----------
+    grasps : DataFrame
+        A grasp table (columns ``object``, ``pose``, ``trial``).
+
+    Returns
+    -------
+    train, test : DataFrame
+        ``test`` holds exactly one grasp per (object, pose); ``train`` the rest.
+
+    Raises
+    ------
+    ValueError
+        If a pair has fewer than three trials: the training part would keep a
+        single trial of it, and clustering needs two.
+    """
+    if not isinstance(grasps, pd.DataFrame):
+        raise TypeError(f"split_last_trial needs a grasp table (DataFrame); got {type(grasps)}")
+    missing = [c for c in ("object", "pose", "trial") if c not in grasps.columns]
+    if missing:
+        raise ValueError(f"the grasp table is missing column(s) {missing}")
+    counts = grasps.groupby(["object", "pose"], sort=False)["trial"].transform("nunique")
+    if (counts < 3).any():
+        row = grasps.loc[counts < 3].iloc[0]
+        n = int(counts[counts < 3].iloc[0])
+        raise ValueError(
+            f"object {_show(row['object'])} at pose {_show(row['pose'])} has {n} trial(s): "
+            f"holding out its last one would leave {n - 1} for training, and the clusters need "
+            "at least 2 repeats per (object, pose), so at least 3 trials are needed"
+        )
+    last = grasps.groupby(["object", "pose"], sort=False)["trial"].transform("max")
+    held = (grasps["trial"] == last).to_numpy()
+    return grasps.loc[~held].reset_index(drop=True), grasps.loc[held].reset_index(drop=True)

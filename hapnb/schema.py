@@ -85,6 +85,9 @@ def validate_grasp_frame(
             f"the grasp table is missing column(s) {missing}; it has {list(frame.columns)}"
         )
     sensors = list(sensor_columns) if sensor_columns is not None else sensor_columns_of(frame)
+    ids = [c for c in sensors if c in ID_COLUMNS]
+    if ids:
+        raise ValueError(f"sensor_columns includes {ids}: the object, pose and trial columns")
     absent = [c for c in sensors if c not in frame.columns]
     if absent:
         raise ValueError(f"sensor column(s) {absent} are not in the grasp table")
@@ -135,7 +138,8 @@ def validate_grasp_frame(
         if len(single):
             obj, pose = single.index[0]
             raise ValueError(
-                f"object {_show(obj)} at pose {_show(pose)} has a single trial; repeats are needed "
-                f"({len(single)} (object, pose) pair(s) have only one)"
+                f"object {_show(obj)} at pose {_show(pose)} has a single trial in this table; "
+                f"clustering needs at least 2 repeats per (object, pose) ({len(single)} pair(s) "
+                "have only one). If a trial was held out for testing, the file needs 3 or more."
             )
     return sensors

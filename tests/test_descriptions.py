@@ -75,7 +75,9 @@ def test_descriptions_do_not_depend_on_row_order():
     shuffled = frame.sample(frac=1.0, random_state=5)
     a = GraspDescriber(n_clusters=4, progress=False).fit(frame).descriptions_
     b = GraspDescriber(n_clusters=4, progress=False).fit(shuffled).descriptions_
-    pd.testing.assert_frame_equal(a, b)
+    # The same ids; the columns follow the order in which the poses first appear.
+    assert list(b.columns) == list(pd.unique(shuffled["pose"]))
+    pd.testing.assert_frame_equal(a, b[a.columns])
 
 
 def test_predict_uses_the_fitted_scaling():
@@ -200,7 +202,7 @@ def test_loader_renames_and_sorts(tmp_path):
             lambda f: f.assign(where=f["where"].where(f["item"] != "c", f["where"] + 10)),
             r"object 'a' was not grasped at every pose",
         ),
-        (lambda f: f[f["rep"] == 0], r"has a single trial; repeats are needed"),
+        (lambda f: f[f["rep"] == 0], r"has a single trial in this table"),
     ],
 )
 def test_loader_names_the_problem(tmp_path, mutate, message):
