@@ -59,6 +59,36 @@ class ProjectPaths:
         """Build the paths from the root found at or above ``start``."""
         return cls(find_project_root(start))
 
+    def resolve(self, path: str | Path) -> Path:
+        """An output path: absolute as given, relative ones below the project root.
+
+        So ``reports/results`` means the project's folder wherever the command
+        runs from (the repository root, ``notebooks/`` or elsewhere).
+        """
+        path = Path(path).expanduser()
+        return path if path.is_absolute() else self.root / path
+
+    def find_input(self, path: str | Path) -> Path:
+        """An input file: absolute as given; relative ones against the working
+        directory first, then the project root.
+
+        Raises
+        ------
+        FileNotFoundError
+            If the file is in neither place, naming both.
+        """
+        path = Path(path).expanduser()
+        if path.is_absolute():
+            candidates = [path]
+        else:
+            candidates = [Path.cwd() / path, self.root / path]
+        for candidate in candidates:
+            if candidate.is_file():
+                return candidate
+        raise FileNotFoundError(
+            f"no file {str(path)!r}: looked in " + " and ".join(str(c) for c in candidates)
+        )
+
     @property
     def external(self) -> Path:
         """Third-party data, read only (``data/external``)."""

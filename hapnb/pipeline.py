@@ -6,11 +6,22 @@ to ``reports/executed/``; each notebook writes its numbers to
 ``reports/results/`` and its figures to ``reports/figures/``. Then every
 Typst source in :data:`REPORTS` is compiled to a PDF beside it. A failing
 notebook stops the run with the failing cell's error.
+
+``--only`` names notebooks (unknown names are refused, with the known ones
+listed); ``-p NAME VALUE`` sets a parameter of every selected notebook that
+declares it, converted to and checked against the type its ``parameters``
+cell declares (integers called ``seed`` or ``*_seed`` must be >= 0, those
+called ``n_*`` >= 1). While notebooks run, ``reports/results/.incomplete.json``
+lists those not finished or failed; the report step refuses to build from
+results while it exists, so a failed run never yields a PDF of stale numbers.
 """
 
 from __future__ import annotations
 
 import argparse
+import ast
+import difflib
+import json
 import sys
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -19,7 +30,20 @@ from typing import Any
 
 from .paths import ProjectPaths
 
-__all__ = ["NOTEBOOKS", "REPORTS", "NotebookRun", "build_reports", "main", "run_notebooks"]
+__all__ = [
+    "INCOMPLETE_FILE",
+    "NOTEBOOKS",
+    "REPORTS",
+    "NotebookRun",
+    "build_reports",
+    "convert_parameter",
+    "main",
+    "run_notebooks",
+    "select_notebooks",
+]
+
+#: Written into the results folder while notebooks run; lists the unfinished or failed ones.
+INCOMPLETE_FILE = ".incomplete.json"
 
 
 @dataclass(frozen=True)
@@ -73,6 +97,119 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
 REPORTS: tuple[str, ...] = ("xia2021.typ", "beams.typ")
 
 
+def select_notebooks(only: Iterable[str] | None) -> list[NotebookRun]:
+    """The runs named by ``only`` (all by default), in pipeline order.
+
+    Raises
+    ------
+    ValueError
+        If ``only`` is given but empty, or names a notebook that is not in
+        :data:`NOTEBOOKS` (the message suggests the closest name).
+    """
+    if only is None:
+        return list(NOTEBOOKS)
+    if isinstance(only, str):
+        only = [only]
+    wanted = list(only)
+    known = [run.name for run in NOTEBOOKS]
+    if not wanted:
+        raise ValueError(f"--only names no notebook; choose from {known}")
+    for name in wanted:
+        if name not in known:
+            close = difflib.get_close_matches(name, known, n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise ValueError(f"no notebook {name!r} in the pipeline{hint} (known: {known})")
+    return [run for run in NOTEBOOKS if run.name in set(wanted)]
+
+
+def _integer(text: str) -> int | None:
+    try:
+        value = ast.literal_eval(text.strip())
+    except (ValueError, SyntaxError):
+        return None
+    return value if isinstance(value, int) and not isinstance(value, bool) else None
+
+
+def convert_parameter(name: str, text: str, declared_type: str, notebook: str) -> Any:
+    """Turn the command-line text of a parameter into the type its notebook declares.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name.
+    text : str
+        The value as typed.
+    declared_type : str
+        The type papermill infers from the ``parameters`` cell (``int``,
+        ``float``, ``str``, ``bool``, ``list[float]``, ...).
+    notebook : str
+        Notebook name, for the message.
+
+    Returns
+    -------
+    The value.
+
+    Raises
+    ------
+    ValueError
+        If the text is not a value of that type, or breaks a rule of the name
+        (``seed``/``*_seed`` >= 0, ``n_*`` >= 1), naming the parameter, the
+        value and the notebook.
+    """
+    where = f"-p {name} {text!r}: {notebook} declares {name}: {declared_type}"
+    kind = declared_type.strip().lower()
+    if kind == "str":
+        return text
+    if kind == "int":
+        value = _integer(text)
+        if value is None:
+            raise ValueError(f"{where}, and {text!r} is not an integer")
+        if (name == "seed" or name.endswith("_seed")) and value < 0:
+            raise ValueError(f"{where}; a seed must be >= 0, got {value}")
+        if name.startswith("n_") and value < 1:
+            raise ValueError(f"{where}; a count must be >= 1, got {value}")
+        return value
+    if kind == "float":
+        try:
+            return float(text)
+        except ValueError:
+            raise ValueError(f"{where}, and {text!r} is not a number") from None
+    if kind == "bool":
+        lowered = text.strip().lower()
+        if lowered in ("true", "1", "yes"):
+            return True
+        if lowered in ("false", "0", "no"):
+            return False
+        raise ValueError(f"{where}, and {text!r} is not true or false")
+    try:
+        value = ast.literal_eval(text)
+    except (ValueError, SyntaxError):
+        raise ValueError(f"{where}; write the value as a Python literal, e.g. [1.0, 2.0]") from None
+    if kind.startswith("list") and not isinstance(value, list):
+        raise ValueError(f"{where}, and {text!r} is not a list")
+    return value
+
+
+def _incomplete(results_dir: Path) -> dict[str, str]:
+    path = results_dir / INCOMPLETE_FILE
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def _mark(results_dir: Path, name: str, status: str | None) -> None:
+    from .results import write_json
+
+    state = _incomplete(results_dir)
+    if status is None:
+        state.pop(name, None)
+    else:
+        state[name] = status
+    path = results_dir / INCOMPLETE_FILE
+    if state:
+        write_json(state, path)
+    else:
+        path.unlink(missing_ok=True)
+
+
 def run_notebooks(
     paths: ProjectPaths,
     *,
@@ -83,6 +220,7 @@ def run_notebooks(
     smoke: bool = False,
     only: Iterable[str] | None = None,
     progress: bool = True,
+    parameters: Mapping[str, str] | None = None,
 ) -> list[Path]:
     """Execute the notebooks with papermill.
 
@@ -98,9 +236,13 @@ def run_notebooks(
     smoke : bool, default=False
         Use each notebook's small smoke-test parameters.
     only : iterable of str, optional
-        Run only these notebook names.
+        Run only these notebook names (see :func:`select_notebooks`).
     progress : bool, default=True
         Show papermill's per-cell progress bar.
+    parameters : mapping of str to str, optional
+        Command-line parameter values (text), applied to every selected
+        notebook that declares them and converted by :func:`convert_parameter`.
+        Every parameter is checked before any notebook runs.
 
     Returns
     -------
@@ -109,8 +251,12 @@ def run_notebooks(
 
     Raises
     ------
+    ValueError
+        For an unknown notebook or a parameter no selected notebook declares or
+        of the wrong type.
     papermill.PapermillExecutionError
-        If a cell fails; its message names the cell and the error.
+        If a cell fails; its message names the cell and the error. The
+        notebook stays listed in ``results_dir/.incomplete.json``.
     """
     import papermill as pm  # imported here: only needed when notebooks run
 
@@ -118,12 +264,10 @@ def run_notebooks(
     results_dir = results_dir or paths.results
     figures_dir = figures_dir or paths.figures
     processed_dir = processed_dir or paths.processed
-    output_dir.mkdir(parents=True, exist_ok=True)
-    wanted = None if only is None else set(only)
-    executed = []
-    for run in NOTEBOOKS:
-        if wanted is not None and run.name not in wanted:
-            continue
+    given = dict(parameters or {})
+    plans = []
+    used: set[str] = set()
+    for run in select_notebooks(only):
         source = paths.notebooks / run.name
         declared = pm.inspect_notebook(str(source))
         common = {
@@ -134,21 +278,45 @@ def run_notebooks(
         }
         if "data_path" in declared:  # the template reads what notebook 05 wrote
             common["data_path"] = str(processed_dir / "xia2021_simulated_grasps.csv")
-        parameters = {
+        typed = {
+            name: convert_parameter(name, text, declared[name]["inferred_type_name"], run.name)
+            for name, text in given.items()
+            if name in declared
+        }
+        used |= set(typed)
+        values = {
             **{k: v for k, v in common.items() if k in declared},
             **run.parameters,
             **(run.smoke if smoke else {}),
+            **typed,
         }
+        plans.append((run, source, values))
+    unused = sorted(set(given) - used)
+    if unused:
+        names = [run.name for run, _, _ in plans]
+        raise ValueError(f"no selected notebook declares parameter(s) {unused} (selected: {names})")
+    output_dir.mkdir(parents=True, exist_ok=True)
+    results_dir.mkdir(parents=True, exist_ok=True)
+    for run, _, _ in plans:
+        _mark(results_dir, run.name, "not run yet")
+    executed = []
+    for run, source, values in plans:
         target = output_dir / run.name
         print(f"[hapnb] running {run.name} -> {target}", flush=True)
-        pm.execute_notebook(
-            str(source),
-            str(target),
-            parameters=parameters,
-            cwd=str(paths.notebooks),
-            kernel_name="python3",
-            progress_bar=progress,
-        )
+        _mark(results_dir, run.name, "running")
+        try:
+            pm.execute_notebook(
+                str(source),
+                str(target),
+                parameters=values,
+                cwd=str(paths.notebooks),
+                kernel_name="python3",
+                progress_bar=progress,
+            )
+        except BaseException as err:
+            _mark(results_dir, run.name, f"failed: {type(err).__name__}: {str(err)[:300]}")
+            raise
+        _mark(results_dir, run.name, None)
         executed.append(target)
     return executed
 
@@ -170,9 +338,22 @@ def build_reports(paths: ProjectPaths, names: Iterable[str] = REPORTS) -> list[P
     -------
     list of Path
         The PDFs written.
+
+    Raises
+    ------
+    RuntimeError
+        If ``reports/results/.incomplete.json`` lists unfinished notebooks.
     """
     import typst  # imported here: only the report step needs it
 
+    unfinished = _incomplete(paths.results)
+    if unfinished:
+        listed = "; ".join(f"{k}: {v}" for k, v in unfinished.items())
+        raise RuntimeError(
+            f"{paths.results / INCOMPLETE_FILE} says the last run did not finish ({listed}); "
+            "the results may be stale. Rerun those notebooks (python -m hapnb.pipeline "
+            "--only NAME) before building the reports"
+        )
     built = []
     for name in names:
         source = paths.reports / name
@@ -187,24 +368,58 @@ def build_reports(paths: ProjectPaths, names: Iterable[str] = REPORTS) -> list[P
 
 def main(argv: list[str] | None = None) -> int:
     """Command line: run the notebooks, then build the reports."""
-    parser = argparse.ArgumentParser(prog="python -m hapnb.pipeline", description=__doc__)
+    parser = argparse.ArgumentParser(
+        prog="python -m hapnb.pipeline",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
     parser.add_argument("--smoke", action="store_true", help="small parameters, for a quick check")
     parser.add_argument("--only", nargs="*", default=None, help="notebook names to run")
+    parser.add_argument(
+        "-p",
+        "--parameter",
+        nargs=2,
+        action="append",
+        metavar=("NAME", "VALUE"),
+        default=[],
+        help="set a notebook parameter (checked against the notebook's parameters cell)",
+    )
     parser.add_argument("--no-report", action="store_true", help="skip the PDF step")
     parser.add_argument("--report-only", action="store_true", help="only build the PDFs")
     args = parser.parse_args(argv)
-    paths = ProjectPaths.discover(args.root)
+    if args.report_only and (args.only is not None or args.parameter or args.smoke):
+        parser.error("--report-only runs no notebook: --only, -p and --smoke do not apply")
+    if args.report_only and args.no_report:
+        parser.error("--report-only and --no-report together do nothing")
+    names = [name for name, _ in args.parameter]
+    twice = sorted({n for n in names if names.count(n) > 1})
+    if twice:
+        parser.error(f"parameter(s) {twice} given more than once")
+    try:
+        paths = ProjectPaths.discover(args.root)
+        if args.only is not None:
+            select_notebooks(args.only)
+    except (FileNotFoundError, ValueError) as err:
+        parser.error(str(err))
     if not args.report_only:
         import papermill as pm
 
         try:
-            run_notebooks(paths, smoke=args.smoke, only=args.only)
+            run_notebooks(
+                paths, smoke=args.smoke, only=args.only, parameters=dict(args.parameter)
+            )
+        except ValueError as err:
+            parser.error(str(err))
         except pm.PapermillExecutionError as err:
             print(f"[hapnb] notebook failed: {err}", file=sys.stderr, flush=True)
             return 1
     if not args.no_report:
-        build_reports(paths)
+        try:
+            build_reports(paths)
+        except RuntimeError as err:
+            print(f"[hapnb] {err}", file=sys.stderr, flush=True)
+            return 1
     return 0
 
 

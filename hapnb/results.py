@@ -4,7 +4,9 @@ Each writer renders the whole file in memory (or to a temporary file in the
 target folder) and moves it into place with :func:`os.replace`, so a reader
 never sees a half-written file and an interrupted run leaves the old file.
 Floats are written with a fixed format, so the same numbers give the same
-bytes.
+bytes. Files get the mode an ordinary ``open`` would give them (0644 under
+the usual umask 022), not the owner-only 0600 of the temporary file, so other
+users and containers can read them.
 """
 
 from __future__ import annotations
@@ -18,6 +20,13 @@ from typing import Any
 import pandas as pd
 
 __all__ = ["FLOAT_FORMAT", "save_figure", "write_csv", "write_json", "write_text"]
+
+
+def _file_mode() -> int:
+    """0o666 less the process umask: the mode ``open`` gives a new file."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
 #: Format of floats in result CSVs: 12 significant digits, stable across runs.
 FLOAT_FORMAT = "%.12g"
@@ -44,6 +53,7 @@ def write_text(text: str, path: str | Path) -> Path:
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as handle:
             handle.write(text)
+        Path(tmp).chmod(_file_mode())
         Path(tmp).replace(dest)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -133,6 +143,7 @@ def save_figure(fig: Any, path: str | Path, *, dpi: int = 150) -> Path:
         metadata = {"CreationDate": None, "Producer": None}
     try:
         fig.savefig(tmp, dpi=dpi, bbox_inches="tight", metadata=metadata)
+        Path(tmp).chmod(_file_mode())
         Path(tmp).replace(dest)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
