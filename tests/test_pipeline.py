@@ -1,0 +1,119 @@
+"""The pipeline's command line and the kernel the notebooks run on."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+from hapnb import pipeline
+from hapnb.paths import ProjectPaths
+
+
+def test_every_notebook_names_the_kernel_of_this_environment(paths):
+    from jupyter_client.kernelspec import KernelSpecManager
+
+    names = {
+        json.loads(p.read_text())["metadata"]["kernelspec"]["name"]
+        for p in paths.notebooks.glob("*.ipynb")
+    }
+    assert names == {"python3"}
+    spec = KernelSpecManager().get_kernel_spec("python3")
+    # jupyter_client runs a bare "python" as the launching interpreter (sys.executable).
+    exe = sys.executable if spec.argv[0] in ("python", "python3") else spec.argv[0]
+    assert Path(exe).absolute().is_relative_to(Path(sys.prefix).absolute()), (spec.argv, sys.prefix)
+    assert Path(spec.resource_dir).resolve().is_relative_to(Path(sys.prefix).resolve())
+
+
+@pytest.mark.parametrize(
+    ("declared", "text", "expected"),
+    [("int", "12", 12), ("float", "2.5", 2.5), ("str", "abc", "abc"), ("bool", "false", False),
+     ("list[float]", "[0.0, 20.0]", [0.0, 20.0])],
+)
+def test_parameters_are_converted_to_the_declared_type(declared, text, expected):
+    assert pipeline.convert_parameter("x", text, declared, "nb.ipynb") == expected
+
+
+def _stub_papermill(monkeypatch, fail_on=None):
+    import papermill as pm
+
+    ran = []
+
+    def execute(source, target, parameters, **kwargs):
+        name = Path(source).name
+        ran.append((name, parameters))
+        if name == fail_on:
+            raise pm.PapermillExecutionError(0, 1, "boom", "RuntimeError", "boom", [])
+        Path(target).write_text("{}")
+
+    monkeypatch.setattr(pm, "execute_notebook", execute)
+    return ran
+
+
+def test_p_reaches_the_notebook_with_its_type(paths, tmp_path, monkeypatch):
+    ran = _stub_papermill(monkeypatch)
+    pipeline.run_notebooks(
+        paths, output_dir=tmp_path / "x", results_dir=tmp_path / "r",
+        only=["03-figure6-grasps.ipynb"], parameters={"n_trials": "7"}, progress=False,
+    )
+    assert ran[0][1]["n_trials"] == 7
+    assert not (tmp_path / "r" / pipeline.INCOMPLETE_FILE).exists()
+
+
+def test_a_failed_run_stops_report_only_from_using_stale_results(tmp_path, monkeypatch, paths):
+    import shutil
+
+    root = tmp_path / "project"
+    shutil.copytree(paths.external, root / "data" / "external")
+    shutil.copy(paths.root / "pyproject.toml", root)
+    shutil.copytree(paths.notebooks, root / "notebooks")
+    (root / "reports" / "results").mkdir(parents=True)
+    (root / "reports" / "results" / "figure6_grasps.csv").write_text("stale\n")
+    _stub_papermill(monkeypatch, fail_on="03-figure6-grasps.ipynb")
+    argv = ["--root", str(root), "--only", "02-table2-information-gain.ipynb",
+            "03-figure6-grasps.ipynb", "--no-report"]
+    assert pipeline.main(argv) == 1
+    state = json.loads((root / "reports" / "results" / pipeline.INCOMPLETE_FILE).read_text())
+    assert list(state) == ["03-figure6-grasps.ipynb"] and state[list(state)[0]].startswith("failed")
+    import typst  # noqa: F401 - the report step would import it
+
+    assert pipeline.main(["--root", str(root), "--report-only"]) == 1
+    # Rerunning the failed notebook clears the mark.
+    _stub_papermill(monkeypatch)
+    assert pipeline.main(["--root", str(root), "--only", "03-figure6-grasps.ipynb", "--no-report"]) == 0
+    assert not (root / "reports" / "results" / pipeline.INCOMPLETE_FILE).exists()
+
+
+def test_project_paths_resolve_against_the_root_from_anywhere(paths, tmp_path, monkeypatch):
+    monkeypatch.chdir(paths.notebooks)
+    found = ProjectPaths.discover()
+    assert found.resolve("reports/results") == paths.root / "reports" / "results"
+    assert found.resolve(tmp_path) == tmp_path
+    assert found.find_input("data/external/xia2021_table1_labels.csv").is_file()
+    with pytest.raises(FileNotFoundError, match="looked in"):
+        found.find_input("nowhere.csv")
+
+
+def test_result_files_are_readable_by_others(tmp_path):
+    import os
+
+    import matplotlib.figure
+
+    from hapnb.results import save_figure, write_csv, write_json
+
+    old = os.umask(0o022)
+    try:
+        import pandas as pd
+
+        paths_written = [
+            write_json({"a": 1}, tmp_path / "a.json"),
+            write_csv(pd.DataFrame({"a": [1.5]}), tmp_path / "a.csv"),
+            save_figure(matplotlib.figure.Figure(), tmp_path / "a.png"),
+        ]
+    finally:
+        os.umask(old)
+    for path in paths_written:
+        assert path.stat().st_mode & 0o777 == 0o644, path.name
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no temp left
