@@ -472,7 +472,11 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                 )
             values = arr
         if not np.isfinite(values).all():
-            raise ValueError("grasps contain missing or infinite sensor values")
+            row, col = np.argwhere(~np.isfinite(values))[0]
+            raise ValueError(
+                f"grasps contain a missing or infinite sensor value: column "
+                f"{self.feature_columns_[col]!r}, grasp {row}"
+            )
         return self.scaler_.transform(values)
 
     def predict(self, X: pd.DataFrame | npt.ArrayLike) -> np.ndarray:

@@ -1,0 +1,496 @@
+"""The bad-input table: every public loader, estimator, loop and the pipeline CLI.
+
+Each :class:`Case` calls the package with one bad (or awkward but valid) input
+and says what a researcher should get:
+
+* an **error case** (``names``): an exception of a clear kind (ValueError,
+  TypeError, FileNotFoundError, NotFittedError, RuntimeError, or the CLI's exit
+  with a message) whose message names every string in ``names``;
+* a **valid case** (``check``): an input that is legitimate and must give the
+  right answer (``check(result)`` is True), derived by hand.
+
+:func:`classify` sorts an outcome into ``clear`` (the error named the problem,
+or the valid input gave the right answer), ``raw`` (another exception, or a
+message that does not name it) and ``silent`` (accepted: a bad input taken as
+good, or a wrong answer). ``tests/test_bad_inputs.py`` requires ``clear`` for
+every case; ``benchmarks/count_bad_inputs.py`` counts the classes, also on an
+older checkout of the package (cases marked ``new`` use functions that did not
+exist before and are left out there).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import shutil
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Case:
+    """One bad input."""
+
+    id: str
+    call: Callable[[Path], Any]
+    names: tuple[str, ...] = ()
+    check: Callable[[Any], bool] | None = None
+    new: bool = False  # uses a function or argument added with the fix
+
+
+class Accepted(Exception):  # noqa: N818 - a signal, not an error
+    """Raised by the stubbed notebook runner: the CLI accepted the input and ran a notebook."""
+
+
+def _clear_kinds() -> tuple[type[BaseException], ...]:
+    from sklearn.exceptions import NotFittedError
+
+    return (ValueError, TypeError, FileNotFoundError, NotFittedError, RuntimeError)
+
+
+def classify(case: Case, tmp: Path) -> tuple[str, str]:
+    """Run one case: (``clear`` | ``raw`` | ``silent``, what happened)."""
+    err_stream = io.StringIO()
+    try:
+        with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stderr(err_stream):
+            warnings.simplefilter("always")
+            result = case.call(tmp)
+    except Accepted:
+        return "silent", "accepted: a notebook would have run"
+    except SystemExit as exc:  # argparse
+        message = err_stream.getvalue()
+        if exc.code in (0, None):
+            return "silent", "exit 0"
+        return _named(case, message, "SystemExit")
+    except _clear_kinds() as exc:
+        return _named(case, str(exc), type(exc).__name__)
+    except BaseException as exc:  # noqa: BLE001 - classifying every outcome is the point
+        return "raw", f"{type(exc).__name__}: {str(exc)[:160]}"
+    if case.check is not None:
+        try:
+            ok = bool(case.check(result))
+        except Exception as exc:  # noqa: BLE001
+            return "raw", f"check failed: {type(exc).__name__}: {exc}"
+        return ("clear", "right answer") if ok else ("silent", f"wrong answer {result!r:.160}")
+    for w in caught:
+        if all(n.lower() in str(w.message).lower() for n in case.names):
+            return "clear", f"warned {w.category.__name__}: {str(w.message)[:160]}"
+    if isinstance(result, int) and not isinstance(result, bool) and result != 0:
+        return _named(case, err_stream.getvalue(), f"exit {result}")
+    return "silent", f"accepted, returned {type(result).__name__}"
+
+
+def _named(case: Case, message: str, kind: str) -> tuple[str, str]:
+    missing = [n for n in case.names if n.lower() not in message.lower()]
+    text = f"{kind}: {message.strip()[:200]}"
+    return ("raw", f"does not name {missing}; {text}") if missing else ("clear", text)
+
+
+# ---------------------------------------------------------------------------------------------
+# Helpers that build inputs
+
+
+def _long(**cluster: Any) -> pd.DataFrame:
+    values = cluster.get("values", [0, 1, 0, 2])
+    return pd.DataFrame({"object": [1, 1, 2, 2], "pose": [1, 2, 1, 2], "cluster": values})
+
+
+def _grasps(n_trials: int = 4, extra: dict[int, int] | None = None) -> pd.DataFrame:
+    import sys
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    from synthetic_grasps import make_grasps
+
+    return make_grasps(n_objects=4, n_poses=3, n_trials=n_trials, n_sensors=4, extra_trials=extra)
+
+
+def _csv(tmp: Path, frame: pd.DataFrame, name: str = "g.csv", **kwargs: Any) -> Path:
+    path = tmp / name
+    frame.to_csv(path, index=False, **kwargs)
+    return path
+
+
+def _load(tmp: Path, frame: pd.DataFrame, **kwargs: Any) -> pd.DataFrame:
+    from hapnb.grasp_io import load_grasp_table
+
+    return load_grasp_table(_csv(tmp, frame), **kwargs)
+
+
+def _describer(**params: Any) -> Any:
+    from hapnb.descriptions import GraspDescriber
+
+    return GraspDescriber(progress=False, **params)
+
+
+_FITTED: dict[str, Any] = {}
+
+
+def _fitted() -> tuple[Any, pd.DataFrame, pd.DataFrame]:
+    if "d" not in _FITTED:
+        g = _grasps(n_trials=5)
+        train, test = g[g["trial"] < 4], g[g["trial"] == 4]
+        _FITTED["d"] = (_describer(n_clusters=6).fit(train), train, test)
+    return _FITTED["d"]
+
+
+def _eig_grasps(labels: np.ndarray) -> float:
+    from hapnb.identification import exact_measure
+    from hapnb.strategies import EIGPolicy, EliminationIdentifier, run
+
+    n_obj, n_pose = labels.shape
+    measure = exact_measure(labels)
+    rng = np.random.default_rng(0)
+    return float(
+        np.mean(
+            [
+                run(
+                    EliminationIdentifier(labels),
+                    EIGPolicy.from_labels(labels),
+                    measure,
+                    o,
+                    rng,
+                    n_actions=n_pose,
+                    budget=n_pose,
+                ).grasps
+                for o in range(n_obj)
+            ]
+        )
+    )
+
+
+def _identify(labels: Any, truth: int = 0, **kw: Any) -> Any:
+    from hapnb.identification import exact_measure, identify, ig_policy
+
+    return identify(labels, truth, exact_measure(labels), ig_policy, np.random.default_rng(0), **kw)
+
+
+def _accuracy(labels: Any = ((0, 1), (1, 0)), n_trials: Any = 2, rng: Any = None, **kw: Any) -> Any:
+    from hapnb.identification import accuracy_evaluation, exact_measure, ig_policy
+
+    rng = np.random.default_rng(0) if rng is None else rng
+    labels = np.asarray(labels)
+    return accuracy_evaluation(labels, exact_measure(labels), ig_policy, n_trials, rng, **kw)
+
+
+def _efficiency(**kw: Any) -> Any:
+    from hapnb.identification import efficiency_evaluation, exact_measure, ig_policy
+
+    labels = np.array([[0, 1], [1, 0]])
+    return efficiency_evaluation(
+        labels, exact_measure(labels), ig_policy, 1, np.random.default_rng(0), **kw
+    )
+
+
+def _project(tmp: Path) -> Path:
+    root = tmp / "project"
+    if not root.exists():
+        shutil.copytree(ROOT / "data" / "external", root / "data" / "external")
+        shutil.copy(ROOT / "pyproject.toml", root)
+        shutil.copytree(ROOT / "notebooks", root / "notebooks")
+    return root
+
+
+def _cli(*argv: str) -> Callable[[Path], Any]:
+    def call(tmp: Path) -> Any:
+        import papermill as pm
+
+        from hapnb import pipeline
+
+        def refuse(*args: Any, **kwargs: Any) -> None:
+            raise Accepted
+
+        original = pm.execute_notebook
+        pm.execute_notebook = refuse
+        try:
+            return pipeline.main(["--root", str(_project(tmp)), "--no-report", *argv])
+        finally:
+            pm.execute_notebook = original
+
+    return call
+
+
+def _staircase(n: int) -> np.ndarray:
+    return np.tril(np.ones((n, n), dtype=int))
+
+
+# ---------------------------------------------------------------------------------------------
+# The table
+
+
+def _label_table_cases() -> list[Case]:
+    from hapnb.datasets import label_table_from_long as lt
+
+    return [
+        Case("labels-huge-ids-overflow", lambda t: lt(_long(values=[1e19, 2e19, 1e19, 1e19])),
+             ("1e+19", "int64")),
+        Case("labels-huge-int-ids-overflow",
+             lambda t: lt(_long(values=[10**19, 2 * 10**19, 10**19, 10**19])),
+             ("10000000000000000000", "int64")),
+        Case("labels-inf-id", lambda t: lt(_long(values=[np.inf, 1, 0, 2])), ("inf", "cluster")),
+        Case("labels-nan-object",
+             lambda t: lt(_long().assign(object=[1, 1, np.nan, np.nan])), ("object", "missing")),
+        Case("labels-nan-pose",
+             lambda t: lt(_long().assign(pose=[1, np.nan, 1, np.nan])), ("pose", "missing")),
+        Case("labels-object-col-is-pose-col", lambda t: lt(_long(), pose_col="object"),
+             ("object_col", "pose_col")),
+        Case("labels-not-a-frame", lambda t: lt([[1, 1, 0]]), ("DataFrame",)),
+        Case("labels-string-cluster", lambda t: lt(_long(values=["a", 1, 0, 2])), ("'a'",)),
+        Case("labels-fractional-cluster", lambda t: lt(_long(values=[1.5, 1, 0, 2])), ("1.5",)),
+        Case("labels-bool-cluster", lambda t: lt(_long(values=[True, False, True, True])),
+             ("cluster", "boolean")),
+        Case("labels-duplicate-pair",
+             lambda t: lt(_long().assign(pose=[1, 1, 1, 2])), ("object 1", "pose 1")),
+        Case("labels-missing-column", lambda t: lt(_long().drop(columns="cluster")), ("cluster",)),
+        Case("labels-missing-pose", lambda t: lt(_long().iloc[:3]), ("object 2", "pose 2")),
+        Case("labels-pose-order-kept",
+             lambda t: lt(_long().assign(pose=["top", "side", "top", "side"])),
+             check=lambda r: list(r.columns) == ["top", "side"]),
+    ]
+
+
+def _information_cases() -> list[Case]:
+    from hapnb.information import choose_pose_ig, information_gain, pose_gain_summary
+
+    return [
+        Case("ig-nan-label", lambda t: information_gain([[0.0, 1.0], [np.nan, 1.0]]),
+             ("missing", "row 1")),
+        Case("ig-duplicate-candidates",
+             lambda t: information_gain([[0, 1], [1, 1], [1, 0]], [0, 0, 1]),
+             ("candidate index 0", "more than once")),
+        Case("ig-float-candidates", lambda t: information_gain([[0, 1], [1, 1]], [0.5]),
+             ("candidates",)),
+        Case("ig-candidate-out-of-range", lambda t: information_gain([[0, 1], [1, 1]], [5]),
+             ("out of range", "5")),
+        Case("ig-1d-labels", lambda t: information_gain([0, 1, 2]), ("2-d",)),
+        Case("ig-empty-labels", lambda t: information_gain(np.zeros((0, 3))), ("empty",)),
+        Case("ig-mixed-labels", lambda t: information_gain(np.array([[0, "a"], [None, 1]],
+                                                                    dtype=object)),
+             ("missing",)),
+        Case("ig-incomparable-labels",
+             lambda t: information_gain(np.array([[0, "a"], [1.5, 1]], dtype=object)),
+             ("cannot be compared",)),
+        Case("ig-available-shape", lambda t: choose_pose_ig([[0, 1], [1, 1]], None, [True]),
+             ("available",)),
+        Case("ig-negative-ids", lambda t: pose_gain_summary([[0, -1], [0, 0], [1, 1], [1, 2]]),
+             check=lambda r: np.allclose(r[0], pose_gain_summary([[0, 0], [0, 1], [2, 2],
+                                                                   [2, 3]])[0])),
+    ]
+
+
+def _strategy_cases() -> list[Case]:
+    from hapnb.strategies import BayesIdentifier, one_hot_likelihood
+
+    return [
+        Case("eig-negative-ids-wrong-grasps",
+             lambda t: _eig_grasps(np.array([[0, -1], [0, 0], [1, 1], [1, 2]])),
+             check=lambda r: r == 1.0),  # pose 2 tells all four apart: one grasp each
+        Case("eig-negative-id-first-pose",
+             lambda t: _eig_grasps(np.array([[-1, 0], [0, 0], [1, 1]])),
+             check=lambda r: r == 1.0),  # pose 1 holds three distinct ids
+        Case("eig-huge-ids", lambda t: _eig_grasps(np.array([[0, 10**12], [0, 0]])),
+             check=lambda r: r == 1.0),
+        Case("onehot-negative-id", lambda t: one_hot_likelihood([[0, -1], [1, 0]]),
+             ("-1", "negative")),
+        Case("onehot-float-ids", lambda t: one_hot_likelihood([[0.5, 1.0], [1.0, 0.0]]),
+             ("integer",)),
+        Case("onehot-huge-id", lambda t: one_hot_likelihood([[0, 2**40], [1, 0]]),
+             ("1099511627776",)),
+        Case("bayes-confidence-above-one",
+             lambda t: BayesIdentifier(np.full((1, 2, 2), 0.5), confidence=1.5), ("confidence",)),
+    ]
+
+
+def _identification_cases() -> list[Case]:
+    return [
+        Case("identify-float-labels-truncated",
+             lambda t: _identify([[0.5, 1.5], [0.5, 2.5]], truth=0),
+             check=lambda r: r.prediction == 0),
+        Case("identify-string-labels", lambda t: _identify([["a", "b"], ["a", "c"]], truth=1),
+             check=lambda r: r.prediction == 1),
+        Case("identify-nan-labels", lambda t: _identify([[0.0, np.nan], [0.0, 1.0]]),
+             ("missing",)),
+        Case("identify-truth-out-of-range", lambda t: _identify([[0, 1], [1, 0]], truth=2),
+             ("truth", "2")),
+        Case("identify-truth-fraction", lambda t: _identify([[0, 1], [1, 0]], truth=0.5),
+             ("truth", "0.5")),
+        Case("identify-rng-is-a-seed",
+             lambda t: __import__("hapnb.identification", fromlist=["identify"]).identify(
+                 [[0, 1], [1, 0]], 0, lambda o, p: 0, lambda *a: 0, 7),
+             ("rng", "Generator")),
+        Case("accuracy-fractional-trials", lambda t: _accuracy(n_trials=2.5), ("n_trials", "2.5")),
+        Case("accuracy-zero-trials", lambda t: _accuracy(n_trials=0), ("n_trials", "0")),
+        Case("accuracy-rng-is-a-seed", lambda t: _accuracy(rng=3), ("rng", "Generator")),
+        Case("accuracy-names-length", lambda t: _accuracy(object_names=["a"]),
+             ("object_names", "1")),
+        Case("accuracy-object-out-of-range", lambda t: _accuracy(objects=[9]), ("9",)),
+        Case("accuracy-object-fraction", lambda t: _accuracy(objects=[0.7]), ("0.7",)),
+        Case("efficiency-zero-attempts", lambda t: _efficiency(max_attempts=0),
+             ("max_attempts",)),
+    ]
+
+
+def _reference_cases() -> list[Case]:
+    from hapnb.references import expected_random_grasps, optimal_policy
+
+    return [
+        Case("optimal-identity-18-unbounded", lambda t: optimal_policy(np.eye(18, dtype=int)),
+             ("max_states", "18 x 18")),
+        Case("optimal-staircase-1200-recursion", lambda t: optimal_policy(_staircase(1200)),
+             ("max_states",)),
+        Case("optimal-max-states-zero", lambda t: optimal_policy([[0, 1]], max_states=0),
+             ("max_states",), new=True),
+        Case("random-too-many-poses",
+             lambda t: expected_random_grasps(np.zeros((2, 21), dtype=int)), ("20 poses",)),
+    ]
+
+
+def _loader_cases() -> list[Case]:
+    from hapnb.grasp_io import load_grasp_table
+
+    g = _grasps()
+    renamed = g.rename(columns={"object": "item"})
+    return [
+        Case("load-sensors-include-object",
+             lambda t: _load(t, renamed, object_col="item", sensor_columns=["item", "s01"]),
+             ("item",)),
+        Case("load-item-beside-object",
+             lambda t: _load(t, renamed.assign(object=1), object_col="item"),
+             ("'object'", "'item'")),
+        Case("load-object-col-is-pose-col", lambda t: _load(t, g, object_col="pose"),
+             ("object_col", "pose_col")),
+        Case("load-latin1",
+             lambda t: load_grasp_table(_csv(t, g.assign(object="caf\u00e9"), encoding="latin-1")),
+             ("encoding",)),
+        Case("load-corrupt-parquet",
+             lambda t: (t / "bad.parquet").write_bytes(b"PAR1 not really")
+             and load_grasp_table(t / "bad.parquet"), ("bad.parquet", "parquet")),
+        Case("load-semicolon-csv", lambda t: load_grasp_table(_csv(t, g, sep=";")), ("sep", ";")),
+        Case("load-missing-file", lambda t: load_grasp_table(t / "nope.csv"), ("nope.csv",)),
+        Case("load-folder", lambda t: load_grasp_table(t), ("folder",)),
+        Case("load-empty-file",
+             lambda t: (t / "e.csv").write_text("") or load_grasp_table(t / "e.csv"), ("empty",)),
+        Case("load-text-sensor",
+             lambda t: _load(t, g.assign(s02=g["s02"].astype(object).where(g.index != 5, "x"))),
+             ("s02", "'x'")),
+        Case("load-nan-object",
+             lambda t: _load(t, g.assign(object=g["object"].where(g.index != 2))),
+             ("object", "missing")),
+        Case("load-sensor-columns-string", lambda t: _load(t, g, sensor_columns="s01"),
+             ("sensor_columns",)),
+        Case("load-uneven-trials-said-up-front", lambda t: _load(t, _grasps(extra={1: 1})),
+             ("obj-01", "trial")),
+        Case("load-pose-order-kept", lambda t: _load(t, g),
+             check=lambda r: list(pd.unique(r["pose"])) == list(pd.unique(g["pose"]))),
+        Case("fit-two-trials-one-held-out",
+             lambda t: _describer(n_clusters=3).fit(_grasps(n_trials=2).query("trial == 0")),
+             ("single trial", "held out")),
+        Case("split-two-trials",
+             lambda t: __import__("hapnb.grasp_io", fromlist=["x"]).split_last_trial(
+                 _grasps(n_trials=2)), ("2 trial", "at least 3"), new=True),
+    ]
+
+
+def _describer_cases() -> list[Case]:
+    g = _grasps()
+
+    def fitted_predict(frame: pd.DataFrame) -> Any:
+        return _fitted()[0].predict(frame)
+
+    return [
+        Case("describer-predict-before-fit", lambda t: _describer().predict(g), ("fit",)),
+        Case("describer-fractional-k", lambda t: _describer(n_clusters=2.7).fit(g),
+             ("n_clusters", "2.7")),
+        Case("describer-unknown-k", lambda t: _describer(n_clusters="auto").fit(g),
+             ("n_clusters", "auto")),
+        Case("describer-k-range-zero", lambda t: _describer(k_range=(0, 5)).fit(g),
+             ("k_range",)),
+        Case("describer-k-range-one-value", lambda t: _describer(k_range=(5,)).fit(g),
+             ("k_range",)),
+        Case("describer-n-init-zero", lambda t: _describer(n_clusters=3, n_init=0).fit(g),
+             ("n_init",)),
+        Case("describer-negative-seed", lambda t: _describer(n_clusters=3, random_state=-1).fit(g),
+             ("random_state",)),
+        Case("describer-noise-share-above-one",
+             lambda t: _describer(n_clusters=3, max_noise_share=2).fit(g), ("max_noise_share",)),
+        Case("describer-fit-array", lambda t: _describer().fit(g.to_numpy()), ("DataFrame",)),
+        Case("describer-predict-missing-column",
+             lambda t: fitted_predict(g.drop(columns="s01")), ("s01",)),
+        Case("describer-predict-nan", lambda t: fitted_predict(g.assign(s01=np.nan)),
+             ("missing", "s01")),
+        Case("describer-predict-text",
+             lambda t: fitted_predict(g.assign(s01="high")), ("s01",)),
+        Case("describer-pose-order-kept", lambda t: _describer(n_clusters=3).fit(g),
+             check=lambda r: list(r.descriptions_.columns) == list(pd.unique(g["pose"]))),
+    ]
+
+
+def _held_out_cases() -> list[Case]:
+    from hapnb.descriptions import identify_held_out
+
+    def held(mutate: Callable[[pd.DataFrame], pd.DataFrame], **kw: Any) -> Any:
+        d, _, test = _fitted()
+        return identify_held_out(d, mutate(test), **kw)
+
+    return [
+        Case("held-out-two-per-pair", lambda t: held(lambda f: pd.concat([f, f.iloc[:1]])),
+             ("obj-00", "pose")),
+        Case("held-out-missing-pose", lambda t: held(lambda f: f.iloc[1:]),
+             ("obj-00", "top")),
+        Case("held-out-unknown-object",
+             lambda t: held(lambda f: f.assign(object=f["object"].replace("obj-00", "obj-zz"))),
+             ("obj-zz",)),
+        Case("held-out-unfitted",
+             lambda t: identify_held_out(_describer(), _fitted()[2]), ("fit",)),
+        Case("held-out-unknown-strategy", lambda t: held(lambda f: f, strategy="bayes"),
+             ("strategy", "bayes"), new=True),
+        Case("held-out-unknown-name", lambda t: held(lambda f: f, objects=["obj-99"]),
+             ("obj-99",), new=True),
+        Case("held-out-names-out",
+             lambda t: held(lambda f: f, strategy="bayes+eig"),
+             check=lambda r: set(r["predicted"].dropna()) <= {"obj-00", "obj-01", "obj-02",
+                                                               "obj-03"},
+             new=True),
+    ]
+
+
+def _cli_cases() -> list[Case]:
+    return [
+        Case("cli-only-misspelt", _cli("--only", "01-table1-datset.ipynb"),
+             ("01-table1-datset.ipynb", "01-table1-dataset.ipynb")),
+        Case("cli-only-empty", _cli("--only"), ("--only",)),
+        Case("cli-p-not-an-int", _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials",
+                                      "abc"), ("n_trials", "abc", "int")),
+        Case("cli-p-fractional-int", _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials",
+                                          "2.5"), ("n_trials", "2.5", "int")),
+        Case("cli-p-negative-seed", _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed",
+                                         "-1"), ("seed", "-1")),
+        Case("cli-p-undeclared", _cli("--only", "06-your-own-data.ipynb", "-p", "holdout_trial",
+                                      "9"), ("holdout_trial",)),
+        Case("cli-p-twice", _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed", "1", "-p",
+                                 "seed", "2"), ("seed",)),
+        Case("cli-report-only-with-only", _cli("--report-only", "--only",
+                                               "03-figure6-grasps.ipynb"), ("--only",)),
+    ]
+
+
+def all_cases() -> list[Case]:
+    """Every case of the table."""
+    return [
+        *_label_table_cases(),
+        *_information_cases(),
+        *_strategy_cases(),
+        *_identification_cases(),
+        *_reference_cases(),
+        *_loader_cases(),
+        *_describer_cases(),
+        *_held_out_cases(),
+        *_cli_cases(),
+    ]
