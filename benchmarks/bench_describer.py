@@ -18,9 +18,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from synthetic_grasps import make_grasps  # noqa: E402
+from synthetic_grasps import make_grasps
 
-from hapnb.descriptions import GraspDescriber  # noqa: E402
+from hapnb.descriptions import GraspDescriber
 
 
 def main() -> None:

@@ -17,7 +17,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
-from bad_inputs import all_cases, classify  # noqa: E402
+from bad_inputs import all_cases, classify
 
 
 def main() -> int:
@@ -25,7 +25,7 @@ def main() -> int:
     parser.add_argument("--before", action="store_true", help="leave out the cases marked new")
     parser.add_argument("-v", "--verbose", action="store_true")
     args = parser.parse_args()
-    import hapnb
+    import hapnb  # noqa: PLC0415 - imported after sys.path is set, to report which one
 
     counts: Counter[str] = Counter()
     cases = [c for c in all_cases() if not (args.before and c.new)]

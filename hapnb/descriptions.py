@@ -301,9 +301,7 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                     f"with {n_distinct} distinct grasps leaves {max(hi - lo + 1, 0)}"
                 )
             curve = self._inertia_curve(features, lo, hi)
-            self.inertia_curve_ = pd.DataFrame(
-                {"k": list(curve), "inertia": list(curve.values())}
-            )
+            self.inertia_curve_ = pd.DataFrame({"k": list(curve), "inertia": list(curve.values())})
             self.n_clusters_ = self.elbow_k_ = elbow_k(list(curve), list(curve.values()))
         else:
             self.elbow_k_ = None
@@ -342,7 +340,8 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
 
     def _kmeans(self, k: int, n_init: int | None = None) -> KMeans:
         return KMeans(
-            n_clusters=k, n_init=self.n_init if n_init is None else n_init,
+            n_clusters=k,
+            n_init=self.n_init if n_init is None else n_init,
             random_state=self.random_state,
         )
 
@@ -455,7 +454,8 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
                 values = X[self.feature_columns_].to_numpy(dtype=float)
             except (TypeError, ValueError):
                 bad = [
-                    c for c in self.feature_columns_
+                    c
+                    for c in self.feature_columns_
                     if pd.to_numeric(X[c], errors="coerce").isna().any()
                 ]
                 raise ValueError(f"sensor column(s) {bad} hold non-numeric values") from None
@@ -499,11 +499,6 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         """The cluster of each grasp as one column, shape (n_grasps, 1), for pipelines."""
         return self.predict(X).reshape(-1, 1)
 
-    def fit_predict(self, X: pd.DataFrame, y: Any = None, **kwargs: Any) -> np.ndarray:  # noqa: ARG002
-        """Fit, then return the canonical cluster of every grasp of ``X``."""
-        return self.fit(X).labels_
-
-
     def likelihood(self, alpha: float | None = None) -> np.ndarray:
         """The measurement model of :class:`hapnb.strategies.BayesIdentifier` from the fit.
 
@@ -540,7 +535,9 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         )["cluster"]
         for (obj, pose), clusters in groups:
             obs = clusters.to_numpy().reshape(1, 1, -1)
-            out[poses.index(pose), objects.index(obj)] = learn_likelihood(obs, k, float(alpha))[0, 0]
+            out[poses.index(pose), objects.index(obj)] = learn_likelihood(obs, k, float(alpha))[
+                0, 0
+            ]
         return out
 
     def fit_predict(self, X: pd.DataFrame, y: Any = None, **kwargs: Any) -> np.ndarray:  # noqa: ARG002
@@ -759,7 +756,9 @@ def identify_held_out(
             )
         row = _identify_one(describer, by_pose, parts, fitted.index(name))
         pred = row["predicted"]
-        outcome = "unidentified" if pred is None else ("correct" if pred == name else "misidentified")
+        outcome = (
+            "unidentified" if pred is None else ("correct" if pred == name else "misidentified")
+        )
         rows.append({"object": name, "strategy": strategy, **row, "outcome": outcome})
     columns = ["object", "strategy", "grasps", "outcome", "predicted", "poses"]
     return pd.DataFrame(rows, columns=columns)

@@ -62,7 +62,7 @@ def _read(path: Path, sep: str, encoding: str) -> pd.DataFrame:
             raise ValueError(
                 "reading Parquet needs pyarrow: pip install pyarrow (or save the table as CSV)"
             ) from err
-        except Exception as err:  # pyarrow raises its own types for damaged files
+        except Exception as err:  # noqa: BLE001 - pyarrow raises its own types for damaged files
             raise ValueError(
                 f"grasp table {name!r} is not a readable Parquet file ({type(err).__name__}: "
                 f"{str(err)[:200]})"
@@ -210,7 +210,7 @@ def load_grasp_table(
         kinds = {
             c: sorted({type(v).__name__ for v in out[c]})
             for c in ("object", "trial")
-            if out[c].map(type).nunique() > 1
+            if len(set(out[c].map(type))) > 1
         }
         raise ValueError(
             f"grasp table {str(path)!r}: column(s) mix kinds of values that cannot be "

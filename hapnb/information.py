@@ -114,7 +114,7 @@ def encode_labels(labels: npt.ArrayLike) -> tuple[np.ndarray, int]:
             obj, pose = np.argwhere(np.isnan(arr))[0]
             raise ValueError(f"label at object row {obj}, pose column {pose} is missing (NaN)")
     elif arr.dtype == object:
-        missing = np.array([v is None or (isinstance(v, float) and v != v) for v in arr.flat])
+        missing = np.array([v is None or (isinstance(v, float) and np.isnan(v)) for v in arr.flat])
         if missing.any():
             obj, pose = np.unravel_index(int(np.flatnonzero(missing)[0]), arr.shape)
             raise ValueError(f"label at object row {obj}, pose column {pose} is missing")

@@ -78,10 +78,7 @@ class ProjectPaths:
             If the file is in neither place, naming both.
         """
         path = Path(path).expanduser()
-        if path.is_absolute():
-            candidates = [path]
-        else:
-            candidates = [Path.cwd() / path, self.root / path]
+        candidates = [path] if path.is_absolute() else [Path.cwd() / path, self.root / path]
         for candidate in candidates:
             if candidate.is_file():
                 return candidate

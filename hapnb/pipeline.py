@@ -406,9 +406,7 @@ def main(argv: list[str] | None = None) -> int:
         import papermill as pm
 
         try:
-            run_notebooks(
-                paths, smoke=args.smoke, only=args.only, parameters=dict(args.parameter)
-            )
+            run_notebooks(paths, smoke=args.smoke, only=args.only, parameters=dict(args.parameter))
         except ValueError as err:
             parser.error(str(err))
         except pm.PapermillExecutionError as err:

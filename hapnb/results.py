@@ -28,6 +28,7 @@ def _file_mode() -> int:
     os.umask(umask)
     return 0o666 & ~umask
 
+
 #: Format of floats in result CSVs: 12 significant digits, stable across runs.
 FLOAT_FORMAT = "%.12g"
 

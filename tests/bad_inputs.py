@@ -1,3 +1,4 @@
+# ruff: noqa: ARG005 - every case takes the temporary folder; most do not need it
 """The bad-input table: every public loader, estimator, loop and the pipeline CLI.
 
 Each :class:`Case` calls the package with one bad (or awkward but valid) input
@@ -46,7 +47,7 @@ class Case:
     new: bool = False  # uses a function or argument added with the fix
 
 
-class Accepted(Exception):  # noqa: N818 - a signal, not an error
+class Accepted(Exception):
     """Raised by the stubbed notebook runner: the CLI accepted the input and ran a notebook."""
 
 
@@ -204,7 +205,7 @@ def _cli(*argv: str) -> Callable[[Path], Any]:
 
         from hapnb import pipeline
 
-        def refuse(*args: Any, **kwargs: Any) -> None:
+        def refuse(*_args: Any, **_kwargs: Any) -> None:
             raise Accepted
 
         original = pm.execute_notebook
@@ -229,30 +230,52 @@ def _label_table_cases() -> list[Case]:
     from hapnb.datasets import label_table_from_long as lt
 
     return [
-        Case("labels-huge-ids-overflow", lambda t: lt(_long(values=[1e19, 2e19, 1e19, 1e19])),
-             ("1e+19", "int64")),
-        Case("labels-huge-int-ids-overflow",
-             lambda t: lt(_long(values=[10**19, 2 * 10**19, 10**19, 10**19])),
-             ("10000000000000000000", "int64")),
+        Case(
+            "labels-huge-ids-overflow",
+            lambda t: lt(_long(values=[1e19, 2e19, 1e19, 1e19])),
+            ("1e+19", "int64"),
+        ),
+        Case(
+            "labels-huge-int-ids-overflow",
+            lambda t: lt(_long(values=[10**19, 2 * 10**19, 10**19, 10**19])),
+            ("10000000000000000000", "int64"),
+        ),
         Case("labels-inf-id", lambda t: lt(_long(values=[np.inf, 1, 0, 2])), ("inf", "cluster")),
-        Case("labels-nan-object",
-             lambda t: lt(_long().assign(object=[1, 1, np.nan, np.nan])), ("object", "missing")),
-        Case("labels-nan-pose",
-             lambda t: lt(_long().assign(pose=[1, np.nan, 1, np.nan])), ("pose", "missing")),
-        Case("labels-object-col-is-pose-col", lambda t: lt(_long(), pose_col="object"),
-             ("object_col", "pose_col")),
+        Case(
+            "labels-nan-object",
+            lambda t: lt(_long().assign(object=[1, 1, np.nan, np.nan])),
+            ("object", "missing"),
+        ),
+        Case(
+            "labels-nan-pose",
+            lambda t: lt(_long().assign(pose=[1, np.nan, 1, np.nan])),
+            ("pose", "missing"),
+        ),
+        Case(
+            "labels-object-col-is-pose-col",
+            lambda t: lt(_long(), pose_col="object"),
+            ("object_col", "pose_col"),
+        ),
         Case("labels-not-a-frame", lambda t: lt([[1, 1, 0]]), ("DataFrame",)),
         Case("labels-string-cluster", lambda t: lt(_long(values=["a", 1, 0, 2])), ("'a'",)),
         Case("labels-fractional-cluster", lambda t: lt(_long(values=[1.5, 1, 0, 2])), ("1.5",)),
-        Case("labels-bool-cluster", lambda t: lt(_long(values=[True, False, True, True])),
-             ("cluster", "boolean")),
-        Case("labels-duplicate-pair",
-             lambda t: lt(_long().assign(pose=[1, 1, 1, 2])), ("object 1", "pose 1")),
+        Case(
+            "labels-bool-cluster",
+            lambda t: lt(_long(values=[True, False, True, True])),
+            ("cluster", "boolean"),
+        ),
+        Case(
+            "labels-duplicate-pair",
+            lambda t: lt(_long().assign(pose=[1, 1, 1, 2])),
+            ("object 1", "pose 1"),
+        ),
         Case("labels-missing-column", lambda t: lt(_long().drop(columns="cluster")), ("cluster",)),
         Case("labels-missing-pose", lambda t: lt(_long().iloc[:3]), ("object 2", "pose 2")),
-        Case("labels-pose-order-kept",
-             lambda t: lt(_long().assign(pose=["top", "side", "top", "side"])),
-             check=lambda r: list(r.columns) == ["top", "side"]),
+        Case(
+            "labels-pose-order-kept",
+            lambda t: lt(_long().assign(pose=["top", "side", "top", "side"])),
+            check=lambda r: list(r.columns) == ["top", "side"],
+        ),
     ]
 
 
@@ -260,28 +283,50 @@ def _information_cases() -> list[Case]:
     from hapnb.information import choose_pose_ig, information_gain, pose_gain_summary
 
     return [
-        Case("ig-nan-label", lambda t: information_gain([[0.0, 1.0], [np.nan, 1.0]]),
-             ("missing", "row 1")),
-        Case("ig-duplicate-candidates",
-             lambda t: information_gain([[0, 1], [1, 1], [1, 0]], [0, 0, 1]),
-             ("candidate index 0", "more than once")),
-        Case("ig-float-candidates", lambda t: information_gain([[0, 1], [1, 1]], [0.5]),
-             ("candidates",)),
-        Case("ig-candidate-out-of-range", lambda t: information_gain([[0, 1], [1, 1]], [5]),
-             ("out of range", "5")),
+        Case(
+            "ig-nan-label",
+            lambda t: information_gain([[0.0, 1.0], [np.nan, 1.0]]),
+            ("missing", "row 1"),
+        ),
+        Case(
+            "ig-duplicate-candidates",
+            lambda t: information_gain([[0, 1], [1, 1], [1, 0]], [0, 0, 1]),
+            ("candidate index 0", "more than once"),
+        ),
+        Case(
+            "ig-float-candidates",
+            lambda t: information_gain([[0, 1], [1, 1]], [0.5]),
+            ("candidates",),
+        ),
+        Case(
+            "ig-candidate-out-of-range",
+            lambda t: information_gain([[0, 1], [1, 1]], [5]),
+            ("out of range", "5"),
+        ),
         Case("ig-1d-labels", lambda t: information_gain([0, 1, 2]), ("2-d",)),
         Case("ig-empty-labels", lambda t: information_gain(np.zeros((0, 3))), ("empty",)),
-        Case("ig-mixed-labels", lambda t: information_gain(np.array([[0, "a"], [None, 1]],
-                                                                    dtype=object)),
-             ("missing",)),
-        Case("ig-incomparable-labels",
-             lambda t: information_gain(np.array([[0, "a"], [1.5, 1]], dtype=object)),
-             ("cannot be compared",)),
-        Case("ig-available-shape", lambda t: choose_pose_ig([[0, 1], [1, 1]], None, [True]),
-             ("available",)),
-        Case("ig-negative-ids", lambda t: pose_gain_summary([[0, -1], [0, 0], [1, 1], [1, 2]]),
-             check=lambda r: np.allclose(r[0], pose_gain_summary([[0, 0], [0, 1], [2, 2],
-                                                                   [2, 3]])[0])),
+        Case(
+            "ig-mixed-labels",
+            lambda t: information_gain(np.array([[0, "a"], [None, 1]], dtype=object)),
+            ("missing",),
+        ),
+        Case(
+            "ig-incomparable-labels",
+            lambda t: information_gain(np.array([[0, "a"], [1.5, 1]], dtype=object)),
+            ("cannot be compared",),
+        ),
+        Case(
+            "ig-available-shape",
+            lambda t: choose_pose_ig([[0, 1], [1, 1]], None, [True]),
+            ("available",),
+        ),
+        Case(
+            "ig-negative-ids",
+            lambda t: pose_gain_summary([[0, -1], [0, 0], [1, 1], [1, 2]]),
+            check=lambda r: np.allclose(
+                r[0], pose_gain_summary([[0, 0], [0, 1], [2, 2], [2, 3]])[0]
+            ),
+        ),
     ]
 
 
@@ -289,51 +334,79 @@ def _strategy_cases() -> list[Case]:
     from hapnb.strategies import BayesIdentifier, one_hot_likelihood
 
     return [
-        Case("eig-negative-ids-wrong-grasps",
-             lambda t: _eig_grasps(np.array([[0, -1], [0, 0], [1, 1], [1, 2]])),
-             check=lambda r: r == 1.0),  # pose 2 tells all four apart: one grasp each
-        Case("eig-negative-id-first-pose",
-             lambda t: _eig_grasps(np.array([[-1, 0], [0, 0], [1, 1]])),
-             check=lambda r: r == 1.0),  # pose 1 holds three distinct ids
-        Case("eig-huge-ids", lambda t: _eig_grasps(np.array([[0, 10**12], [0, 0]])),
-             check=lambda r: r == 1.0),
-        Case("onehot-negative-id", lambda t: one_hot_likelihood([[0, -1], [1, 0]]),
-             ("-1", "negative")),
-        Case("onehot-float-ids", lambda t: one_hot_likelihood([[0.5, 1.0], [1.0, 0.0]]),
-             ("integer",)),
-        Case("onehot-huge-id", lambda t: one_hot_likelihood([[0, 2**40], [1, 0]]),
-             ("1099511627776",)),
-        Case("bayes-confidence-above-one",
-             lambda t: BayesIdentifier(np.full((1, 2, 2), 0.5), confidence=1.5), ("confidence",)),
+        Case(
+            "eig-negative-ids-wrong-grasps",
+            lambda t: _eig_grasps(np.array([[0, -1], [0, 0], [1, 1], [1, 2]])),
+            check=lambda r: r == 1.0,
+        ),  # pose 2 tells all four apart: one grasp each
+        Case(
+            "eig-negative-id-first-pose",
+            lambda t: _eig_grasps(np.array([[-1, 0], [0, 0], [1, 1]])),
+            check=lambda r: r == 1.0,
+        ),  # pose 1 holds three distinct ids
+        Case(
+            "eig-huge-ids",
+            lambda t: _eig_grasps(np.array([[0, 10**12], [0, 0]])),
+            check=lambda r: r == 1.0,
+        ),
+        Case(
+            "onehot-negative-id",
+            lambda t: one_hot_likelihood([[0, -1], [1, 0]]),
+            ("-1", "negative"),
+        ),
+        Case(
+            "onehot-float-ids", lambda t: one_hot_likelihood([[0.5, 1.0], [1.0, 0.0]]), ("integer",)
+        ),
+        Case(
+            "onehot-huge-id", lambda t: one_hot_likelihood([[0, 2**40], [1, 0]]), ("1099511627776",)
+        ),
+        Case(
+            "bayes-confidence-above-one",
+            lambda t: BayesIdentifier(np.full((1, 2, 2), 0.5), confidence=1.5),
+            ("confidence",),
+        ),
     ]
 
 
 def _identification_cases() -> list[Case]:
     return [
-        Case("identify-float-labels-truncated",
-             lambda t: _identify([[0.5, 1.5], [0.5, 2.5]], truth=0),
-             check=lambda r: r.prediction == 0),
-        Case("identify-string-labels", lambda t: _identify([["a", "b"], ["a", "c"]], truth=1),
-             check=lambda r: r.prediction == 1),
-        Case("identify-nan-labels", lambda t: _identify([[0.0, np.nan], [0.0, 1.0]]),
-             ("missing",)),
-        Case("identify-truth-out-of-range", lambda t: _identify([[0, 1], [1, 0]], truth=2),
-             ("truth", "2")),
-        Case("identify-truth-fraction", lambda t: _identify([[0, 1], [1, 0]], truth=0.5),
-             ("truth", "0.5")),
-        Case("identify-rng-is-a-seed",
-             lambda t: __import__("hapnb.identification", fromlist=["identify"]).identify(
-                 [[0, 1], [1, 0]], 0, lambda o, p: 0, lambda *a: 0, 7),
-             ("rng", "Generator")),
+        Case(
+            "identify-float-labels-truncated",
+            lambda t: _identify([[0.5, 1.5], [0.5, 2.5]], truth=0),
+            check=lambda r: r.prediction == 0,
+        ),
+        Case(
+            "identify-string-labels",
+            lambda t: _identify([["a", "b"], ["a", "c"]], truth=1),
+            check=lambda r: r.prediction == 1,
+        ),
+        Case("identify-nan-labels", lambda t: _identify([[0.0, np.nan], [0.0, 1.0]]), ("missing",)),
+        Case(
+            "identify-truth-out-of-range",
+            lambda t: _identify([[0, 1], [1, 0]], truth=2),
+            ("truth", "2"),
+        ),
+        Case(
+            "identify-truth-fraction",
+            lambda t: _identify([[0, 1], [1, 0]], truth=0.5),
+            ("truth", "0.5"),
+        ),
+        Case(
+            "identify-rng-is-a-seed",
+            lambda t: __import__("hapnb.identification", fromlist=["identify"]).identify(
+                [[0, 1], [1, 0]], 0, lambda o, p: 0, lambda *a: 0, 7
+            ),
+            ("rng", "Generator"),
+        ),
         Case("accuracy-fractional-trials", lambda t: _accuracy(n_trials=2.5), ("n_trials", "2.5")),
         Case("accuracy-zero-trials", lambda t: _accuracy(n_trials=0), ("n_trials", "0")),
         Case("accuracy-rng-is-a-seed", lambda t: _accuracy(rng=3), ("rng", "Generator")),
-        Case("accuracy-names-length", lambda t: _accuracy(object_names=["a"]),
-             ("object_names", "1")),
+        Case(
+            "accuracy-names-length", lambda t: _accuracy(object_names=["a"]), ("object_names", "1")
+        ),
         Case("accuracy-object-out-of-range", lambda t: _accuracy(objects=[9]), ("9",)),
         Case("accuracy-object-fraction", lambda t: _accuracy(objects=[0.7]), ("0.7",)),
-        Case("efficiency-zero-attempts", lambda t: _efficiency(max_attempts=0),
-             ("max_attempts",)),
+        Case("efficiency-zero-attempts", lambda t: _efficiency(max_attempts=0), ("max_attempts",)),
     ]
 
 
@@ -341,14 +414,27 @@ def _reference_cases() -> list[Case]:
     from hapnb.references import expected_random_grasps, optimal_policy
 
     return [
-        Case("optimal-identity-18-unbounded", lambda t: optimal_policy(np.eye(18, dtype=int)),
-             ("max_states", "18 x 18")),
-        Case("optimal-staircase-1200-recursion", lambda t: optimal_policy(_staircase(1200)),
-             ("max_states",)),
-        Case("optimal-max-states-zero", lambda t: optimal_policy([[0, 1]], max_states=0),
-             ("max_states",), new=True),
-        Case("random-too-many-poses",
-             lambda t: expected_random_grasps(np.zeros((2, 21), dtype=int)), ("20 poses",)),
+        Case(
+            "optimal-identity-18-unbounded",
+            lambda t: optimal_policy(np.eye(18, dtype=int)),
+            ("max_states", "18 x 18"),
+        ),
+        Case(
+            "optimal-staircase-1200-recursion",
+            lambda t: optimal_policy(_staircase(1200)),
+            ("max_states",),
+        ),
+        Case(
+            "optimal-max-states-zero",
+            lambda t: optimal_policy([[0, 1]], max_states=0),
+            ("max_states",),
+            new=True,
+        ),
+        Case(
+            "random-too-many-poses",
+            lambda t: expected_random_grasps(np.zeros((2, 21), dtype=int)),
+            ("20 poses",),
+        ),
     ]
 
 
@@ -358,43 +444,80 @@ def _loader_cases() -> list[Case]:
     g = _grasps()
     renamed = g.rename(columns={"object": "item"})
     return [
-        Case("load-sensors-include-object",
-             lambda t: _load(t, renamed, object_col="item", sensor_columns=["item", "s01"]),
-             ("item",)),
-        Case("load-item-beside-object",
-             lambda t: _load(t, renamed.assign(object=1), object_col="item"),
-             ("'object'", "'item'")),
-        Case("load-object-col-is-pose-col", lambda t: _load(t, g, object_col="pose"),
-             ("object_col", "pose_col")),
-        Case("load-latin1",
-             lambda t: load_grasp_table(_csv(t, g.assign(object="caf\u00e9"), encoding="latin-1")),
-             ("encoding",)),
-        Case("load-corrupt-parquet",
-             lambda t: (t / "bad.parquet").write_bytes(b"PAR1 not really")
-             and load_grasp_table(t / "bad.parquet"), ("bad.parquet", "parquet")),
+        Case(
+            "load-sensors-include-object",
+            lambda t: _load(t, renamed, object_col="item", sensor_columns=["item", "s01"]),
+            ("item",),
+        ),
+        Case(
+            "load-item-beside-object",
+            lambda t: _load(t, renamed.assign(object=1), object_col="item"),
+            ("'object'", "'item'"),
+        ),
+        Case(
+            "load-object-col-is-pose-col",
+            lambda t: _load(t, g, object_col="pose"),
+            ("object_col", "pose_col"),
+        ),
+        Case(
+            "load-latin1",
+            lambda t: load_grasp_table(_csv(t, g.assign(object="caf\u00e9"), encoding="latin-1")),
+            ("encoding",),
+        ),
+        Case(
+            "load-corrupt-parquet",
+            lambda t: (
+                (t / "bad.parquet").write_bytes(b"PAR1 not really")
+                and load_grasp_table(t / "bad.parquet")
+            ),
+            ("bad.parquet", "parquet"),
+        ),
         Case("load-semicolon-csv", lambda t: load_grasp_table(_csv(t, g, sep=";")), ("sep", ";")),
         Case("load-missing-file", lambda t: load_grasp_table(t / "nope.csv"), ("nope.csv",)),
-        Case("load-folder", lambda t: load_grasp_table(t), ("folder",)),
-        Case("load-empty-file",
-             lambda t: (t / "e.csv").write_text("") or load_grasp_table(t / "e.csv"), ("empty",)),
-        Case("load-text-sensor",
-             lambda t: _load(t, g.assign(s02=g["s02"].astype(object).where(g.index != 5, "x"))),
-             ("s02", "'x'")),
-        Case("load-nan-object",
-             lambda t: _load(t, g.assign(object=g["object"].where(g.index != 2))),
-             ("object", "missing")),
-        Case("load-sensor-columns-string", lambda t: _load(t, g, sensor_columns="s01"),
-             ("sensor_columns",)),
-        Case("load-uneven-trials-said-up-front", lambda t: _load(t, _grasps(extra={1: 1})),
-             ("obj-01", "trial")),
-        Case("load-pose-order-kept", lambda t: _load(t, g),
-             check=lambda r: list(pd.unique(r["pose"])) == list(pd.unique(g["pose"]))),
-        Case("fit-two-trials-one-held-out",
-             lambda t: _describer(n_clusters=3).fit(_grasps(n_trials=2).query("trial == 0")),
-             ("single trial", "held out")),
-        Case("split-two-trials",
-             lambda t: __import__("hapnb.grasp_io", fromlist=["x"]).split_last_trial(
-                 _grasps(n_trials=2)), ("2 trial", "at least 3"), new=True),
+        Case("load-folder", load_grasp_table, ("folder",)),
+        Case(
+            "load-empty-file",
+            lambda t: (t / "e.csv").write_text("") or load_grasp_table(t / "e.csv"),
+            ("empty",),
+        ),
+        Case(
+            "load-text-sensor",
+            lambda t: _load(t, g.assign(s02=g["s02"].astype(object).where(g.index != 5, "x"))),
+            ("s02", "'x'"),
+        ),
+        Case(
+            "load-nan-object",
+            lambda t: _load(t, g.assign(object=g["object"].where(g.index != 2))),
+            ("object", "missing"),
+        ),
+        Case(
+            "load-sensor-columns-string",
+            lambda t: _load(t, g, sensor_columns="s01"),
+            ("sensor_columns",),
+        ),
+        Case(
+            "load-uneven-trials-said-up-front",
+            lambda t: _load(t, _grasps(extra={1: 1})),
+            ("obj-01", "trial"),
+        ),
+        Case(
+            "load-pose-order-kept",
+            lambda t: _load(t, g),
+            check=lambda r: list(pd.unique(r["pose"])) == list(pd.unique(g["pose"])),
+        ),
+        Case(
+            "fit-two-trials-one-held-out",
+            lambda t: _describer(n_clusters=3).fit(_grasps(n_trials=2).query("trial == 0")),
+            ("single trial", "held out"),
+        ),
+        Case(
+            "split-two-trials",
+            lambda t: __import__("hapnb.grasp_io", fromlist=["x"]).split_last_trial(
+                _grasps(n_trials=2)
+            ),
+            ("2 trial", "at least 3"),
+            new=True,
+        ),
     ]
 
 
@@ -406,29 +529,52 @@ def _describer_cases() -> list[Case]:
 
     return [
         Case("describer-predict-before-fit", lambda t: _describer().predict(g), ("fit",)),
-        Case("describer-fractional-k", lambda t: _describer(n_clusters=2.7).fit(g),
-             ("n_clusters", "2.7")),
-        Case("describer-unknown-k", lambda t: _describer(n_clusters="auto").fit(g),
-             ("n_clusters", "auto")),
-        Case("describer-k-range-zero", lambda t: _describer(k_range=(0, 5)).fit(g),
-             ("k_range",)),
-        Case("describer-k-range-one-value", lambda t: _describer(k_range=(5,)).fit(g),
-             ("k_range",)),
-        Case("describer-n-init-zero", lambda t: _describer(n_clusters=3, n_init=0).fit(g),
-             ("n_init",)),
-        Case("describer-negative-seed", lambda t: _describer(n_clusters=3, random_state=-1).fit(g),
-             ("random_state",)),
-        Case("describer-noise-share-above-one",
-             lambda t: _describer(n_clusters=3, max_noise_share=2).fit(g), ("max_noise_share",)),
+        Case(
+            "describer-fractional-k",
+            lambda t: _describer(n_clusters=2.7).fit(g),
+            ("n_clusters", "2.7"),
+        ),
+        Case(
+            "describer-unknown-k",
+            lambda t: _describer(n_clusters="auto").fit(g),
+            ("n_clusters", "auto"),
+        ),
+        Case("describer-k-range-zero", lambda t: _describer(k_range=(0, 5)).fit(g), ("k_range",)),
+        Case(
+            "describer-k-range-one-value", lambda t: _describer(k_range=(5,)).fit(g), ("k_range",)
+        ),
+        Case(
+            "describer-n-init-zero",
+            lambda t: _describer(n_clusters=3, n_init=0).fit(g),
+            ("n_init",),
+        ),
+        Case(
+            "describer-negative-seed",
+            lambda t: _describer(n_clusters=3, random_state=-1).fit(g),
+            ("random_state",),
+        ),
+        Case(
+            "describer-noise-share-above-one",
+            lambda t: _describer(n_clusters=3, max_noise_share=2).fit(g),
+            ("max_noise_share",),
+        ),
         Case("describer-fit-array", lambda t: _describer().fit(g.to_numpy()), ("DataFrame",)),
-        Case("describer-predict-missing-column",
-             lambda t: fitted_predict(g.drop(columns="s01")), ("s01",)),
-        Case("describer-predict-nan", lambda t: fitted_predict(g.assign(s01=np.nan)),
-             ("missing", "s01")),
-        Case("describer-predict-text",
-             lambda t: fitted_predict(g.assign(s01="high")), ("s01",)),
-        Case("describer-pose-order-kept", lambda t: _describer(n_clusters=3).fit(g),
-             check=lambda r: list(r.descriptions_.columns) == list(pd.unique(g["pose"]))),
+        Case(
+            "describer-predict-missing-column",
+            lambda t: fitted_predict(g.drop(columns="s01")),
+            ("s01",),
+        ),
+        Case(
+            "describer-predict-nan",
+            lambda t: fitted_predict(g.assign(s01=np.nan)),
+            ("missing", "s01"),
+        ),
+        Case("describer-predict-text", lambda t: fitted_predict(g.assign(s01="high")), ("s01",)),
+        Case(
+            "describer-pose-order-kept",
+            lambda t: _describer(n_clusters=3).fit(g),
+            check=lambda r: list(r.descriptions_.columns) == list(pd.unique(g["pose"])),
+        ),
     ]
 
 
@@ -440,44 +586,81 @@ def _held_out_cases() -> list[Case]:
         return identify_held_out(d, mutate(test), **kw)
 
     return [
-        Case("held-out-two-per-pair", lambda t: held(lambda f: pd.concat([f, f.iloc[:1]])),
-             ("obj-00", "pose")),
-        Case("held-out-missing-pose", lambda t: held(lambda f: f.iloc[1:]),
-             ("obj-00", "top")),
-        Case("held-out-unknown-object",
-             lambda t: held(lambda f: f.assign(object=f["object"].replace("obj-00", "obj-zz"))),
-             ("obj-zz",)),
-        Case("held-out-unfitted",
-             lambda t: identify_held_out(_describer(), _fitted()[2]), ("fit",)),
-        Case("held-out-unknown-strategy", lambda t: held(lambda f: f, strategy="bayes"),
-             ("strategy", "bayes"), new=True),
-        Case("held-out-unknown-name", lambda t: held(lambda f: f, objects=["obj-99"]),
-             ("obj-99",), new=True),
-        Case("held-out-names-out",
-             lambda t: held(lambda f: f, strategy="bayes+eig"),
-             check=lambda r: set(r["predicted"].dropna()) <= {"obj-00", "obj-01", "obj-02",
-                                                               "obj-03"},
-             new=True),
+        Case(
+            "held-out-two-per-pair",
+            lambda t: held(lambda f: pd.concat([f, f.iloc[:1]])),
+            ("obj-00", "pose"),
+        ),
+        Case("held-out-missing-pose", lambda t: held(lambda f: f.iloc[1:]), ("obj-00", "top")),
+        Case(
+            "held-out-unknown-object",
+            lambda t: held(lambda f: f.assign(object=f["object"].replace("obj-00", "obj-zz"))),
+            ("obj-zz",),
+        ),
+        Case(
+            "held-out-unfitted", lambda t: identify_held_out(_describer(), _fitted()[2]), ("fit",)
+        ),
+        Case(
+            "held-out-unknown-strategy",
+            lambda t: held(lambda f: f, strategy="bayes"),
+            ("strategy", "bayes"),
+            new=True,
+        ),
+        Case(
+            "held-out-unknown-name",
+            lambda t: held(lambda f: f, objects=["obj-99"]),
+            ("obj-99",),
+            new=True,
+        ),
+        Case(
+            "held-out-names-out",
+            lambda t: held(lambda f: f, strategy="bayes+eig"),
+            check=lambda r: (
+                set(r["predicted"].dropna()) <= {"obj-00", "obj-01", "obj-02", "obj-03"}
+            ),
+            new=True,
+        ),
     ]
 
 
 def _cli_cases() -> list[Case]:
     return [
-        Case("cli-only-misspelt", _cli("--only", "01-table1-datset.ipynb"),
-             ("01-table1-datset.ipynb", "01-table1-dataset.ipynb")),
+        Case(
+            "cli-only-misspelt",
+            _cli("--only", "01-table1-datset.ipynb"),
+            ("01-table1-datset.ipynb", "01-table1-dataset.ipynb"),
+        ),
         Case("cli-only-empty", _cli("--only"), ("--only",)),
-        Case("cli-p-not-an-int", _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials",
-                                      "abc"), ("n_trials", "abc", "int")),
-        Case("cli-p-fractional-int", _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials",
-                                          "2.5"), ("n_trials", "2.5", "int")),
-        Case("cli-p-negative-seed", _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed",
-                                         "-1"), ("seed", "-1")),
-        Case("cli-p-undeclared", _cli("--only", "06-your-own-data.ipynb", "-p", "holdout_trial",
-                                      "9"), ("holdout_trial",)),
-        Case("cli-p-twice", _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed", "1", "-p",
-                                 "seed", "2"), ("seed",)),
-        Case("cli-report-only-with-only", _cli("--report-only", "--only",
-                                               "03-figure6-grasps.ipynb"), ("--only",)),
+        Case(
+            "cli-p-not-an-int",
+            _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials", "abc"),
+            ("n_trials", "abc", "int"),
+        ),
+        Case(
+            "cli-p-fractional-int",
+            _cli("--only", "03-figure6-grasps.ipynb", "-p", "n_trials", "2.5"),
+            ("n_trials", "2.5", "int"),
+        ),
+        Case(
+            "cli-p-negative-seed",
+            _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed", "-1"),
+            ("seed", "-1"),
+        ),
+        Case(
+            "cli-p-undeclared",
+            _cli("--only", "06-your-own-data.ipynb", "-p", "holdout_trial", "9"),
+            ("holdout_trial",),
+        ),
+        Case(
+            "cli-p-twice",
+            _cli("--only", "03-figure6-grasps.ipynb", "-p", "seed", "1", "-p", "seed", "2"),
+            ("seed",),
+        ),
+        Case(
+            "cli-report-only-with-only",
+            _cli("--report-only", "--only", "03-figure6-grasps.ipynb"),
+            ("--only",),
+        ),
     ]
 
 

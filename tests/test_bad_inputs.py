@@ -34,4 +34,5 @@ def test_ids_far_apart_do_not_blow_up_memory():
     tracemalloc.stop()
     assert peak < 200 * 2**20
     # Every pose has three clusters of ~33: MIG is the gain of the largest one, not zero.
-    assert (mig > 0).all() and (aig >= mig - 1e-12).all()
+    assert (mig > 0).all()
+    assert (aig >= mig - 1e-12).all()

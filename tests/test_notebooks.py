@@ -112,7 +112,9 @@ def test_template_notebook_on_a_small_file(paths, tmp_path):
     assert result["object"].tolist() == [1, 5, 11, 18] * 2
     assert result["strategy"].tolist() == ["elimination+ig"] * 4 + ["bayes+eig"] * 4
     assert set(result["outcome"]) <= {"correct", "misidentified", "unidentified"}
-    assert {"template_elbow.png", "template_descriptions.png"} <= {p.name for p in tmp_path.iterdir()}
+    assert {"template_elbow.png", "template_descriptions.png"} <= {
+        p.name for p in tmp_path.iterdir()
+    }
 
 
 def _mini_project(paths, root):
@@ -139,14 +141,21 @@ def test_readme_command_on_an_uneven_file(paths, tmp_path, where):
     make_grasps(extra_trials={3: 1}).to_csv(root / "my_grasps.csv", index=False)
     # The README's commands, from the repository root and from notebooks/.
     if where == "root":
-        cwd, args = root, ["notebooks/06-your-own-data.ipynb", "out.ipynb", "-p", "data_path",
-                           "my_grasps.csv"]
+        cwd, args = (
+            root,
+            ["notebooks/06-your-own-data.ipynb", "out.ipynb", "-p", "data_path", "my_grasps.csv"],
+        )
     else:
-        cwd, args = root / "notebooks", ["06-your-own-data.ipynb", "../out.ipynb", "-p",
-                                         "data_path", "../my_grasps.csv"]
+        cwd, args = (
+            root / "notebooks",
+            ["06-your-own-data.ipynb", "../out.ipynb", "-p", "data_path", "../my_grasps.csv"],
+        )
     done = subprocess.run(
         [sys.executable, "-m", "papermill", *args, "-p", "k_max", "30", "--no-progress-bar"],
-        cwd=cwd, capture_output=True, text=True, check=False,
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        check=False,
     )
     assert done.returncode == 0, done.stderr[-3000:]
     assert not (tmp_path / "reports").exists()  # nothing lands above the project
@@ -161,7 +170,8 @@ def test_readme_command_on_an_uneven_file(paths, tmp_path, where):
     figures = {p.name for p in (root / "reports" / "figures").iterdir()}
     assert {"template_elbow.png", "template_descriptions.png"} <= figures
     executed = (root / "out.ipynb").read_text()
-    assert "UnevenTrialsWarning" in executed and "obj-03" in executed  # said up front
+    assert "UnevenTrialsWarning" in executed  # said up front, naming the object
+    assert "obj-03" in executed
     assert "K = " in executed
     assert "Elbow method on the simulated dataset" not in executed
 

@@ -29,8 +29,13 @@ def test_every_notebook_names_the_kernel_of_this_environment(paths):
 
 @pytest.mark.parametrize(
     ("declared", "text", "expected"),
-    [("int", "12", 12), ("float", "2.5", 2.5), ("str", "abc", "abc"), ("bool", "false", False),
-     ("list[float]", "[0.0, 20.0]", [0.0, 20.0])],
+    [
+        ("int", "12", 12),
+        ("float", "2.5", 2.5),
+        ("str", "abc", "abc"),
+        ("bool", "false", False),
+        ("list[float]", "[0.0, 20.0]", [0.0, 20.0]),
+    ],
 )
 def test_parameters_are_converted_to_the_declared_type(declared, text, expected):
     assert pipeline.convert_parameter("x", text, declared, "nb.ipynb") == expected
@@ -41,7 +46,7 @@ def _stub_papermill(monkeypatch, fail_on=None):
 
     ran = []
 
-    def execute(source, target, parameters, **kwargs):
+    def execute(source, target, parameters, **_kwargs):
         name = Path(source).name
         ran.append((name, parameters))
         if name == fail_on:
@@ -55,8 +60,12 @@ def _stub_papermill(monkeypatch, fail_on=None):
 def test_p_reaches_the_notebook_with_its_type(paths, tmp_path, monkeypatch):
     ran = _stub_papermill(monkeypatch)
     pipeline.run_notebooks(
-        paths, output_dir=tmp_path / "x", results_dir=tmp_path / "r",
-        only=["03-figure6-grasps.ipynb"], parameters={"n_trials": "7"}, progress=False,
+        paths,
+        output_dir=tmp_path / "x",
+        results_dir=tmp_path / "r",
+        only=["03-figure6-grasps.ipynb"],
+        parameters={"n_trials": "7"},
+        progress=False,
     )
     assert ran[0][1]["n_trials"] == 7
     assert not (tmp_path / "r" / pipeline.INCOMPLETE_FILE).exists()
@@ -72,17 +81,27 @@ def test_a_failed_run_stops_report_only_from_using_stale_results(tmp_path, monke
     (root / "reports" / "results").mkdir(parents=True)
     (root / "reports" / "results" / "figure6_grasps.csv").write_text("stale\n")
     _stub_papermill(monkeypatch, fail_on="03-figure6-grasps.ipynb")
-    argv = ["--root", str(root), "--only", "02-table2-information-gain.ipynb",
-            "03-figure6-grasps.ipynb", "--no-report"]
+    argv = [
+        "--root",
+        str(root),
+        "--only",
+        "02-table2-information-gain.ipynb",
+        "03-figure6-grasps.ipynb",
+        "--no-report",
+    ]
     assert pipeline.main(argv) == 1
     state = json.loads((root / "reports" / "results" / pipeline.INCOMPLETE_FILE).read_text())
-    assert list(state) == ["03-figure6-grasps.ipynb"] and state[list(state)[0]].startswith("failed")
+    assert list(state) == ["03-figure6-grasps.ipynb"]
+    assert state["03-figure6-grasps.ipynb"].startswith("failed")
     import typst  # noqa: F401 - the report step would import it
 
     assert pipeline.main(["--root", str(root), "--report-only"]) == 1
     # Rerunning the failed notebook clears the mark.
     _stub_papermill(monkeypatch)
-    assert pipeline.main(["--root", str(root), "--only", "03-figure6-grasps.ipynb", "--no-report"]) == 0
+    assert (
+        pipeline.main(["--root", str(root), "--only", "03-figure6-grasps.ipynb", "--no-report"])
+        == 0
+    )
     assert not (root / "reports" / "results" / pipeline.INCOMPLETE_FILE).exists()
 
 
