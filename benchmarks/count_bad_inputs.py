@@ -4,7 +4,8 @@
     PYTHONPATH=/path/to/old/checkout python benchmarks/count_bad_inputs.py --before
 
 ``--before`` leaves out the cases marked ``new`` (functions added with the fix).
-Pass ``-v`` to print every case's outcome.
+Pass ``-v`` to print every case's outcome. Needs the test environment (scikit-learn,
+papermill, pyarrow): e.g. ``.nox/tests/bin/python benchmarks/count_bad_inputs.py``.
 """
 
 from __future__ import annotations

@@ -79,6 +79,7 @@ __all__ = [
     "elbow_k",
     "identify_held_out",
     "identify_object",
+    "summarise_identification",
 ]
 
 #: The identification strategies of :func:`identify_held_out` and :func:`identify_object`.
@@ -762,3 +763,44 @@ def identify_held_out(
         rows.append({"object": name, "strategy": strategy, **row, "outcome": outcome})
     columns = ["object", "strategy", "grasps", "outcome", "predicted", "poses"]
     return pd.DataFrame(rows, columns=columns)
+
+
+def summarise_identification(identification: pd.DataFrame) -> pd.DataFrame:
+    """Accuracy and grasps per strategy of a table from :func:`identify_held_out`.
+
+    Parameters
+    ----------
+    identification : DataFrame
+        Rows of :func:`identify_held_out` (one or more strategies concatenated).
+
+    Returns
+    -------
+    DataFrame
+        One row per strategy, in order of appearance: ``strategy``, ``objects``,
+        ``accuracy`` (fraction correct), ``misidentified`` and ``unidentified``
+        (counts), ``mean_grasps``.
+
+    Examples
+    --------
+    >>> rows = pd.DataFrame({"strategy": ["s", "s"], "outcome": ["correct", "unidentified"],
+    ...                      "grasps": [1, 3]})
+    >>> summarise_identification(rows).loc[0, ["accuracy", "mean_grasps"]].tolist()
+    [0.5, 2.0]
+    """
+    missing = [c for c in ("strategy", "outcome", "grasps") if c not in identification.columns]
+    if missing:
+        raise ValueError(f"identification table lacks column(s) {missing}")
+    rows = []
+    for strategy, group in identification.groupby("strategy", sort=False):
+        outcome = group["outcome"]
+        rows.append(
+            {
+                "strategy": strategy,
+                "objects": len(group),
+                "accuracy": float((outcome == "correct").mean()),
+                "misidentified": int((outcome == "misidentified").sum()),
+                "unidentified": int((outcome == "unidentified").sum()),
+                "mean_grasps": float(group["grasps"].mean()),
+            }
+        )
+    return pd.DataFrame(rows)

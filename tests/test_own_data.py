@@ -104,3 +104,22 @@ def test_optimal_policy_on_an_identity_table_by_hand():
     assert result.total_grasps == n * (n - 1) // 2 + n - 1
     with pytest.raises(ValueError, match="max_states"):
         optimal_policy(np.eye(n, dtype=int), max_states=100)
+
+
+def test_summary_by_hand():
+    from hapnb.descriptions import summarise_identification
+
+    rows = pd.DataFrame(
+        {
+            "strategy": ["b", "b", "a", "b"],
+            "outcome": ["correct", "unidentified", "misidentified", "correct"],
+            "grasps": [1, 3, 2, 2],
+        }
+    )
+    summary = summarise_identification(rows)
+    assert summary["strategy"].tolist() == ["b", "a"]
+    assert summary.loc[0, ["objects", "accuracy", "unidentified", "mean_grasps"]].tolist() == [
+        3, 2 / 3, 1, 2.0]  # fmt: skip
+    assert summary.loc[1, ["accuracy", "misidentified"]].tolist() == [0.0, 1]
+    with pytest.raises(ValueError, match=r"\['grasps'\]"):
+        summarise_identification(rows.drop(columns="grasps"))
