@@ -54,6 +54,9 @@ class ProjectPaths:
 
     root: Path
 
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "root", Path(self.root))  # accept a str as well
+
     @classmethod
     def discover(cls, start: str | Path | None = None) -> ProjectPaths:
         """Build the paths from the root found at or above ``start``."""

@@ -110,6 +110,7 @@ def test_project_paths_resolve_against_the_root_from_anywhere(paths, tmp_path, m
     found = ProjectPaths.discover()
     assert found.resolve("reports/results") == paths.root / "reports" / "results"
     assert found.resolve(tmp_path) == tmp_path
+    assert ProjectPaths(str(paths.root)).resolve("reports") == paths.root / "reports"  # a str root
     assert found.find_input("data/external/xia2021_table1_labels.csv").is_file()
     with pytest.raises(FileNotFoundError, match="looked in"):
         found.find_input("nowhere.csv")
