@@ -205,6 +205,9 @@ class _LabelPolicy:
     policy: Policy
     labels: np.ndarray
 
+    def reset(self) -> None:
+        """Nothing to forget: the callables of this module keep no state."""
+
     def choose(
         self, identifier: EliminationIdentifier, available: np.ndarray, rng: np.random.Generator
     ) -> int | None:

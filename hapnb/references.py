@@ -25,6 +25,7 @@ from .information import encode_labels
 __all__ = [
     "OptimalPolicy",
     "expected_random_grasps",
+    "label_classes",
     "optimal_policy",
     "random_grasps_distribution",
 ]
@@ -187,6 +188,31 @@ class OptimalPolicy:
         return self.tree.get(key)
 
 
+def label_classes(codes: np.ndarray) -> list[list[int]]:
+    """The candidate sets of a table as bit masks: one mask per (pose, cluster).
+
+    Parameters
+    ----------
+    codes : ndarray of shape (n_objects, n_poses)
+        Integer labels (assumed valid, e.g. from :func:`hapnb.information.encode_labels`).
+
+    Returns
+    -------
+    list of list of int
+        ``out[p]`` holds, for each cluster present at pose ``p`` (in order of
+        first appearance), the bit mask (bit ``i`` = object row ``i``) of the
+        objects with that cluster there. A candidate set ``S`` splits at pose
+        ``p`` into the non-empty ``S & m`` for ``m`` in ``out[p]``.
+    """
+    out: list[list[int]] = []
+    for pose in range(codes.shape[1]):
+        classes: dict[int, int] = {}
+        for obj, code in enumerate(codes[:, pose].tolist()):
+            classes[code] = classes.get(code, 0) | (1 << obj)
+        out.append(list(classes.values()))
+    return out
+
+
 def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
     """Find the adaptive policy with the least average number of grasps.
 
@@ -215,13 +241,8 @@ def optimal_policy(labels: npt.ArrayLike) -> OptimalPolicy:
     OptimalPolicy
     """
     codes, _ = encode_labels(labels)
-    n_objects, n_poses = codes.shape
-    pose_classes: list[list[int]] = []
-    for pose in range(n_poses):
-        classes: dict[int, int] = {}
-        for obj, code in enumerate(codes[:, pose].tolist()):
-            classes[code] = classes.get(code, 0) | (1 << obj)
-        pose_classes.append(list(classes.values()))
+    n_objects = codes.shape[0]
+    pose_classes = label_classes(codes)
 
     memo: dict[int, int] = {}
     tree: dict[int, int] = {}

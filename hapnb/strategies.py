@@ -86,6 +86,9 @@ class Identifier(Protocol):
 class Policy(Protocol):
     """What every policy offers."""
 
+    def reset(self) -> None:
+        """Forget what the previous identification left (e.g. the last action)."""
+
     def choose(
         self,
         identifier: Identifier,
@@ -293,6 +296,9 @@ class IGPolicy:
 
     labels: np.ndarray
 
+    def reset(self) -> None:
+        """Nothing to forget: the choice depends on the candidates only."""
+
     def choose(
         self,
         identifier: Identifier,
@@ -305,6 +311,9 @@ class IGPolicy:
 @dataclass
 class RandomPolicy:
     """A uniformly random available action (Algorithm 2)."""
+
+    def reset(self) -> None:
+        """Nothing to forget: the randomness comes from the loop's generator."""
 
     def choose(
         self,
@@ -337,6 +346,10 @@ class EIGPolicy:
     def from_labels(cls, labels: npt.ArrayLike, **kwargs: object) -> EIGPolicy:
         """The policy for exact measurements on a label table (no likelihood array needed)."""
         return cls(labels=np.asarray(labels), **kwargs)  # type: ignore[arg-type]
+
+    def reset(self) -> None:
+        """Forget the last action (the cost of the first move is ``cost(None, a)``)."""
+        self.last = None
 
     def choose(
         self,
@@ -372,6 +385,10 @@ class VariancePolicy:
 
     expected: np.ndarray
     last: int | None = None
+
+    def reset(self) -> None:
+        """Forget the last action."""
+        self.last = None
 
     def choose(
         self,
@@ -419,6 +436,11 @@ class StartAt:
     policy: Policy
     first: int = 0
     count: int = 0
+
+    def reset(self) -> None:
+        """Start again at the fixed first action."""
+        self.count = 0
+        self.policy.reset()
 
     def choose(
         self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
@@ -476,12 +498,7 @@ def run(
     Run
     """
     identifier.reset()
-    if hasattr(policy, "last"):
-        policy.last = None
-    if hasattr(policy, "count"):
-        policy.count = 0
-    if hasattr(policy, "policy") and hasattr(policy.policy, "last"):
-        policy.policy.last = None
+    policy.reset()
     available = np.ones(n_actions, dtype=bool)
     actions: list[int] = []
     observations: list[int] = []

@@ -1,0 +1,467 @@
+"""Policies that plan in the quantity that matters: the expected number of grasps (or their cost).
+
+Both papers, and :class:`hapnb.strategies.EIGPolicy`, choose the next action
+greedily. The policies here look further, and all implement the one
+:class:`hapnb.strategies.Policy` protocol, so they run through
+:func:`hapnb.strategies.run` like every other policy.
+
+With exact measurements (a label table and hard elimination):
+
+* :class:`RolloutPolicy`: Bertsekas's rollout of a base policy (greedy EIG by
+  default). For every pose that splits the candidate set S, the base policy is
+  simulated *exactly* on every branch, so its cost-to-go is known; the rollout
+  grasps the pose with the least expected total,
+
+      pi_1(S) = argmin_p sum_c J_0(S_{p,c}),
+
+  with J_0(T) the total grasps (summed over the objects of T) the base policy
+  needs from T. The cost improvement property of rollout gives J_1 <= J_0 on
+  every set. ``depth=k`` rolls out the rollout (pi_k uses J_{k-1}). All costs
+  are integers and memoised on candidate sets (bit masks), so a decision is a
+  dictionary look-up once its branches have been seen.
+* :class:`ExactPolicy`: the exact optimum of
+  :func:`hapnb.references.optimal_policy` used as a policy, wherever the
+  candidate set's reachable sets, counted *before* the search starts, fit a
+  stated budget; beyond it, a fallback (the rollout).
+
+With uncertainty (a learnt likelihood and :class:`hapnb.strategies.BayesIdentifier`):
+
+* :class:`SampledRolloutPolicy`: for each of the most informative actions, a
+  bounded number of scenarios (hypothesis from the posterior, outcome from the
+  likelihood) is rolled out with the greedy EIG base for a bounded number of
+  steps, counting the cost (grasps, or seconds under a :class:`TurnCost`)
+  until the confidence level is reached. The action with the least mean cost
+  is taken. The scenarios come from the policy's own seeded generator, so the
+  measurement draws of the loop are untouched.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+from scipy.special import logsumexp
+
+from .information import TIE_TOLERANCE, encode_labels
+from .references import OptimalPolicy, label_classes, optimal_policy
+from .strategies import EIGPolicy, Identifier, Policy, expected_information_gain
+
+__all__ = [
+    "ExactPolicy",
+    "RolloutPolicy",
+    "SampledRolloutPolicy",
+    "TurnCost",
+    "count_reachable_sets",
+]
+
+
+def _mask_of(state: int, n: int) -> np.ndarray:
+    """Boolean candidate mask of a bit-mask state over ``n`` rows."""
+    raw = np.frombuffer(state.to_bytes((n + 7) // 8, "little"), dtype=np.uint8)
+    return np.unpackbits(raw, bitorder="little")[:n].astype(bool)
+
+
+def _state_of(mask: np.ndarray) -> int:
+    """Bit-mask state (bit i = row i) of a boolean candidate mask."""
+    return int.from_bytes(
+        np.packbits(np.asarray(mask, bool), bitorder="little").tobytes(), "little"
+    )
+
+
+def count_reachable_sets(classes: list[list[int]], root: int, cap: int) -> int:
+    """Number of candidate sets of two or more objects reachable from ``root``, up to ``cap``.
+
+    These are the states the exhaustive search of
+    :func:`hapnb.references.optimal_policy` visits. The enumeration stops as
+    soon as it passes ``cap``, so it costs at most about ``cap x n_poses x
+    n_clusters`` set operations whatever the table.
+
+    Parameters
+    ----------
+    classes : list of list of int
+        :func:`hapnb.references.label_classes` of the table.
+    root : int
+        The starting candidate set (bit mask).
+    cap : int
+        Stop counting beyond this.
+
+    Returns
+    -------
+    int
+        The count, or ``cap + 1`` if it exceeds ``cap``.
+    """
+    seen = {root}
+    stack = [root]
+    while stack:
+        state = stack.pop()
+        for pose_classes in classes:
+            for m in pose_classes:
+                part = state & m
+                if part and part != state and part & (part - 1) and part not in seen:
+                    seen.add(part)
+                    stack.append(part)
+                    if len(seen) > cap:
+                        return cap + 1
+    return len(seen)
+
+
+@dataclass
+class _Candidates:
+    """A stand-in identifier for simulating a base policy on a candidate set."""
+
+    mask: np.ndarray
+
+    def belief(self) -> np.ndarray:
+        return self.mask / self.mask.sum()
+
+    def candidates(self) -> np.ndarray:
+        return self.mask
+
+
+@dataclass
+class RolloutPolicy:
+    """Rollout of a base policy on a label table, with exact cost-to-go on every branch.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+        The label table hard elimination works on.
+    base : Policy, optional
+        The base policy; default greedy EIG
+        (:meth:`hapnb.strategies.EIGPolicy.from_labels`). Its choice must depend
+        on the candidate set only (true of EIG and of Algorithm 1's IG with
+        hard elimination: a grasped pose never splits the candidates again).
+    depth : int, default=1
+        1 is the rollout of the base; k rolls out the level k - 1 policy.
+
+    Notes
+    -----
+    Ties between poses of equal expected total go to the lowest pose index.
+    Costs are exact integers (total grasps over the set's objects), memoised
+    per level on bit-mask candidate sets; the memo lives as long as the policy
+    (it belongs to the table, not to one identification).
+    """
+
+    labels: npt.ArrayLike
+    base: Policy | None = None
+    depth: int = 1
+    _classes: list[list[int]] = field(init=False, repr=False)
+    _pick: list[dict[int, int | None]] = field(init=False, repr=False)
+    _cost: list[dict[int, int]] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        codes, _ = encode_labels(self.labels)
+        self.labels = codes
+        if int(self.depth) < 1:
+            raise ValueError(f"depth must be at least 1; got {self.depth}")
+        if self.base is None:
+            self.base = EIGPolicy.from_labels(codes)
+        self.n_objects, self.n_poses = codes.shape
+        self._classes = label_classes(codes)
+        self._pick = [{} for _ in range(self.depth + 1)]
+        self._cost = [{} for _ in range(self.depth + 1)]
+        self._all = np.ones(self.n_poses, dtype=bool)
+        self._rng = np.random.default_rng(0)  # the base is deterministic; never drawn from
+
+    def reset(self) -> None:
+        """Nothing to forget: decisions depend on the candidate set only."""
+        if self.base is not None:
+            self.base.reset()
+
+    def _parts(self, state: int, pose: int) -> list[int]:
+        return [state & m for m in self._classes[pose] if state & m]
+
+    def choice(self, level: int, state: int) -> int | None:
+        """The pose the level-``level`` policy grasps on candidate set ``state`` (None: stop)."""
+        memo = self._pick[level]
+        if state in memo:
+            return memo[state]
+        pose: int | None = None
+        if level == 0:
+            self.base.reset()
+            got = self.base.choose(
+                _Candidates(_mask_of(state, self.n_objects)), self._all, self._rng
+            )
+            pose = got if got is not None and len(self._parts(state, got)) > 1 else None
+        else:
+            best = None
+            for p in range(self.n_poses):
+                parts = self._parts(state, p)
+                if len(parts) < 2:
+                    continue
+                total = sum(self.cost_to_go(level - 1, part) for part in parts)
+                if best is None or total < best:
+                    best, pose = total, p
+        memo[state] = pose
+        return pose
+
+    def cost_to_go(self, level: int, state: int) -> int:
+        """Total grasps, summed over the objects of ``state``, of the level-``level`` policy."""
+        if state & (state - 1) == 0:
+            return 0
+        memo = self._cost[level]
+        if state in memo:
+            return memo[state]
+        pose = self.choice(level, state)
+        total = 0
+        if pose is not None:
+            total = state.bit_count() + sum(
+                self.cost_to_go(level, part) for part in self._parts(state, pose)
+            )
+        memo[state] = total
+        return total
+
+    @property
+    def mean_grasps(self) -> float:
+        """Average grasps over the objects this policy needs (uniform prior), exactly."""
+        return self.cost_to_go(self.depth, (1 << self.n_objects) - 1) / self.n_objects
+
+    @property
+    def base_mean_grasps(self) -> float:
+        """The same for the base policy."""
+        return self.cost_to_go(0, (1 << self.n_objects) - 1) / self.n_objects
+
+    def choose(
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - one signature for every policy
+    ) -> int | None:
+        pose = self.choice(self.depth, _state_of(identifier.candidates()))
+        return pose if pose is not None and available[pose] else None
+
+
+@dataclass
+class ExactPolicy:
+    """The minimum-average-grasps policy where it fits a budget, a fallback beyond it.
+
+    At each decision on candidate set S not yet covered by a solved search,
+    the reachable candidate sets of S are counted (up to ``max_states``, see
+    :func:`count_reachable_sets`) *before* the search starts; if they fit,
+    :func:`hapnb.references.optimal_policy` solves the sub-table of S and the
+    policy follows it from there on; if not, the fallback decides.
+
+    Parameters
+    ----------
+    labels : array-like of shape (n_objects, n_poses)
+    max_states : int, default=50_000
+        Budget of candidate sets for one exhaustive search.
+    fallback : Policy, optional
+        Default :class:`RolloutPolicy` of greedy EIG on the same table.
+    """
+
+    labels: npt.ArrayLike
+    max_states: int = 50_000
+    fallback: Policy | None = None
+    _solved: list[tuple[int, np.ndarray, OptimalPolicy]] = field(init=False, repr=False)
+    _too_big: set[int] = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        codes, _ = encode_labels(self.labels)
+        self.labels = codes
+        if self.fallback is None:
+            self.fallback = RolloutPolicy(codes)
+        self._classes = label_classes(codes)
+        self._solved = []
+        self._too_big = set()
+        self.searches = 0
+        self.fallbacks = 0
+
+    def reset(self) -> None:
+        """Nothing to forget: solved searches belong to the table."""
+        self.fallback.reset()
+
+    def choose(
+        self, identifier: Identifier, available: np.ndarray, rng: np.random.Generator
+    ) -> int | None:
+        mask = np.asarray(identifier.candidates(), dtype=bool)
+        state = _state_of(mask)
+        for root, rows, solution in self._solved:
+            if state & ~root == 0:
+                pose = solution.next_pose(mask[rows])
+                return pose if pose is not None and available[pose] else None
+        if state not in self._too_big:
+            if count_reachable_sets(self._classes, state, self.max_states) <= self.max_states:
+                rows = np.flatnonzero(mask)
+                self._solved.append((state, rows, optimal_policy(self.labels[rows])))
+                self.searches += 1
+                return self.choose(identifier, available, rng)
+            self._too_big.add(state)
+        self.fallbacks += 1
+        return self.fallback.choose(identifier, available, rng)
+
+
+@dataclass(frozen=True)
+class TurnCost:
+    """Time of a glance: a fixed time per glance plus a time per degree turned.
+
+    ``cost(previous, action)`` in seconds, for actions that are cumulative AoA
+    shifts of ``step`` degrees each (action a = a * step degrees). The turn
+    takes the shorter way round; the first glance (``previous`` None) turns
+    from shift 0.
+
+    Parameters
+    ----------
+    seconds_per_glance : float
+        Grasp, read and release.
+    seconds_per_degree : float
+        Turning the beam in the gripper.
+    step : float, default=10.0
+        Degrees between neighbouring actions.
+    n_actions : int, default=36
+        Actions in a full turn.
+    """
+
+    seconds_per_glance: float
+    seconds_per_degree: float
+    step: float = 10.0
+    n_actions: int = 36
+
+    def degrees(self, previous: int | None, action: int) -> float:
+        """Degrees turned from ``previous`` to ``action`` (the shorter way)."""
+        d = abs(action - (0 if previous is None else previous)) % self.n_actions
+        return min(d, self.n_actions - d) * self.step
+
+    def __call__(self, previous: int | None, action: int) -> float:
+        return self.seconds_per_glance + self.seconds_per_degree * self.degrees(previous, action)
+
+    def total(self, actions: npt.ArrayLike) -> float:
+        """Seconds of one identification's action sequence."""
+        prev: int | None = None
+        out = 0.0
+        for a in np.asarray(actions, dtype=int).tolist():
+            out += self(prev, a)
+            prev = a
+        return out
+
+
+@dataclass
+class SampledRolloutPolicy:
+    """Sampled rollout of greedy EIG under a learnt likelihood, to a confidence level.
+
+    At a decision, the ``n_candidates`` actions of largest expected information
+    gain (per unit cost, if a cost is given) are each scored by the mean cost
+    of ``n_samples`` scenarios: a hypothesis h from the current posterior, the
+    outcome of the action from P(o | h, a), then the greedy EIG base for at
+    most ``horizon - 1`` more steps, each outcome drawn from P(o | h, a'). A
+    scenario stops once the top group's posterior reaches ``confidence``; one
+    that does not within the horizon counts the steps it took (a bound on
+    depth keeps a decision's cost bounded). The same scenarios (common random
+    numbers) score every action. The action of least mean cost is taken; on
+    ties, the one greedy EIG ranks first.
+
+    Parameters
+    ----------
+    likelihood : ndarray of shape (n_actions, n_hypotheses, n_observations)
+        P(observation | hypothesis, action): the identifier's model.
+    confidence : float, default=0.99
+        The identifier's stopping level.
+    groups : ndarray of shape (n_hypotheses,), optional
+        Hypotheses that count as one answer.
+    cost : callable, optional
+        ``cost(previous, action) -> float``; default 1 per grasp. The base's
+        gain is divided by it, as in :class:`hapnb.strategies.EIGPolicy`.
+    n_candidates, n_samples, horizon : int
+        Actions scored, scenarios per action, steps per scenario.
+    prune : float, default=1e-4
+        Hypotheses below ``prune`` times the top posterior are left out of the
+        planning (never out of the identifier).
+    seed : int, default=0
+        Seed of the policy's own generator (scenarios never draw from the
+        loop's generator). Each identification reseeds from
+        ``SeedSequence(seed)`` spawned once per :meth:`reset`, so a run of
+        runs is reproducible.
+    """
+
+    likelihood: np.ndarray
+    confidence: float = 0.99
+    groups: np.ndarray | None = None
+    cost: Any = None
+    n_candidates: int = 3
+    n_samples: int = 16
+    horizon: int = 3
+    prune: float = 1e-4
+    seed: int = 0
+    last: int | None = None
+
+    def __post_init__(self) -> None:
+        self._log_lik = np.log(self.likelihood)
+        n_h = self.likelihood.shape[1]
+        self._groups = np.arange(n_h) if self.groups is None else np.asarray(self.groups)
+        self._seeds = np.random.SeedSequence(self.seed)
+        self._rng = np.random.default_rng(self._seeds.spawn(1)[0])
+        self._cum = np.cumsum(self.likelihood, axis=2)  # (A, H, O) for sampling outcomes
+
+    def reset(self) -> None:
+        """Forget the last action; a fresh child generator for the next identification."""
+        self.last = None
+        self._rng = np.random.default_rng(self._seeds.spawn(1)[0])
+
+    def _step_cost(self, prev: int | None, action: int) -> float:
+        return 1.0 if self.cost is None else float(self.cost(prev, action))
+
+    def _done(self, log_post: np.ndarray, keep: np.ndarray) -> bool:
+        mass = np.bincount(self._groups[keep], weights=np.exp(log_post))
+        return mass.max() >= self.confidence
+
+    def _gains(self, log_post: np.ndarray, keep: np.ndarray, prev: int | None) -> np.ndarray:
+        gain = expected_information_gain(np.exp(log_post), self.likelihood[:, keep])
+        if self.cost is not None:
+            gain = gain / np.array([self._step_cost(prev, a) for a in range(gain.size)])
+        return gain
+
+    def _simulate(
+        self,
+        log_post: np.ndarray,
+        keep: np.ndarray,
+        truth: int,
+        first: int,
+        prev: int | None,
+        uniforms: np.ndarray,
+    ) -> float:
+        """Cost of one scenario: ``first``, then greedy EIG, until confident or the horizon."""
+        total, action = 0.0, first
+        for step in range(self.horizon):
+            total += self._step_cost(prev, action)
+            cum = self._cum[action, keep[truth]]
+            obs = min(int(np.searchsorted(cum, uniforms[step] * cum[-1])), cum.size - 1)
+            log_post = log_post + self._log_lik[action, keep, obs]
+            log_post = log_post - logsumexp(log_post)
+            if self._done(log_post, keep) or step == self.horizon - 1:
+                break
+            prev = action
+            gain = self._gains(log_post, keep, prev)
+            action = int(np.argmax(gain >= gain.max() - TIE_TOLERANCE))
+        return total
+
+    def choose(
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - scenarios come from the policy's own generator
+    ) -> int | None:
+        post = identifier.belief()
+        keep = np.flatnonzero(post >= self.prune * post.max())
+        log_post = np.log(post[keep])
+        log_post -= logsumexp(log_post)
+        gain = np.where(available, self._gains(log_post, keep, self.last), -np.inf)
+        if not np.isfinite(gain).any() or gain.max() <= TIE_TOLERANCE:
+            return None
+        order = np.argsort(-gain, kind="stable")[: self.n_candidates]
+        order = order[np.isfinite(gain[order])]
+        truths = self._rng.choice(keep.size, size=self.n_samples, p=np.exp(log_post))
+        uniforms = self._rng.random((self.n_samples, self.horizon))
+        scores = [
+            np.mean(
+                [
+                    self._simulate(log_post, keep, t, int(a), self.last, u)
+                    for t, u in zip(truths, uniforms, strict=True)
+                ]
+            )
+            for a in order
+        ]
+        best = float(min(scores))
+        self.last = next(int(a) for a, s in zip(order, scores, strict=True) if s <= best + 1e-12)
+        return self.last

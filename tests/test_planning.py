@@ -1,0 +1,175 @@
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hapnb.identification import exact_measure
+from hapnb.planning import (
+    ExactPolicy,
+    RolloutPolicy,
+    SampledRolloutPolicy,
+    TurnCost,
+    count_reachable_sets,
+)
+from hapnb.references import label_classes, optimal_policy
+from hapnb.strategies import BayesIdentifier, EIGPolicy, EliminationIdentifier, IGPolicy, run
+
+# Five objects A..E, two poses, where greedy EIG is not optimal (derived by hand):
+# pose 0 splits {A}, {C}, {B, D, E} (outcome entropy 1.371 bits), pose 1 splits
+# {A, D}, {B, C}, {E} (1.522 bits), so EIG grasps pose 1 first and every pair needs
+# one more grasp: 2 + 2 + 2 + 2 + 1 = 9 grasps. Pose 0 first: A and C after one
+# grasp, B, D, E after two (pose 1 separates them): 1 + 2 + 1 + 2 + 2 = 8, the least
+# possible (three objects at least share a cluster after any first grasp).
+GREEDY_TRAP = np.array([[0, 1], [2, 2], [1, 2], [2, 1], [2, 0]])
+
+
+def grasps_per_object(labels: np.ndarray, policy) -> np.ndarray:
+    """Grasps of each object through the one loop, with hard elimination and exact measurements."""
+    measure = exact_measure(labels)
+    rng = np.random.default_rng(0)
+    n_obj, n_pose = labels.shape
+    return np.array(
+        [
+            run(
+                EliminationIdentifier(labels),
+                policy,
+                measure,
+                o,
+                rng,
+                n_actions=n_pose,
+                budget=n_pose,
+            ).grasps
+            for o in range(n_obj)
+        ]
+    )
+
+
+def test_greedy_trap_by_hand():
+    np.testing.assert_array_equal(
+        grasps_per_object(GREEDY_TRAP, EIGPolicy.from_labels(GREEDY_TRAP)), [2, 2, 2, 2, 1]
+    )
+    rollout = RolloutPolicy(GREEDY_TRAP)
+    np.testing.assert_array_equal(grasps_per_object(GREEDY_TRAP, rollout), [1, 2, 1, 2, 2])
+    assert rollout.mean_grasps == pytest.approx(8 / 5)
+    assert rollout.base_mean_grasps == pytest.approx(9 / 5)
+    np.testing.assert_array_equal(
+        grasps_per_object(GREEDY_TRAP, ExactPolicy(GREEDY_TRAP)), [1, 2, 1, 2, 2]
+    )
+
+
+def test_reachable_sets_by_hand():
+    # From {A..E}: {B,D,E}, {A,D}, {B,C} (singletons are not counted); from {B,D,E}
+    # pose 1 gives singletons only. With the root: 4 sets.
+    classes = label_classes(GREEDY_TRAP)
+    assert count_reachable_sets(classes, 0b11111, cap=100) == 4
+    assert count_reachable_sets(classes, 0b11111, cap=2) == 3  # stops beyond the cap
+
+
+def test_exact_policy_falls_back_beyond_its_budget():
+    policy = ExactPolicy(GREEDY_TRAP, max_states=2)
+    np.testing.assert_array_equal(grasps_per_object(GREEDY_TRAP, policy), [1, 2, 1, 2, 2])
+    assert policy.fallbacks >= 1  # the full set (4 reachable sets) does not fit
+    assert policy.searches >= 1  # {B, D, E} (1 set) does
+
+
+def test_depth_must_be_positive():
+    with pytest.raises(ValueError, match="depth must be at least 1; got 0"):
+        RolloutPolicy(GREEDY_TRAP, depth=0)
+
+
+@pytest.mark.parametrize(
+    ("n_objects", "n_poses", "n_clusters"), [(8, 4, 2), (12, 6, 3), (16, 8, 3), (20, 8, 4)]
+)
+def test_rollout_never_above_its_base_and_never_below_the_optimum(n_objects, n_poses, n_clusters):
+    """Cost improvement of rollout, on 75 seeded random tables per family (300 in all)."""
+    rng = np.random.default_rng([12, n_objects, n_poses, n_clusters])
+    improved = 0
+    for _ in range(75):
+        labels = rng.integers(0, n_clusters, size=(n_objects, n_poses))
+        base = grasps_per_object(labels, EIGPolicy.from_labels(labels)).sum()
+        one = grasps_per_object(labels, RolloutPolicy(labels)).sum()
+        two = grasps_per_object(labels, RolloutPolicy(labels, depth=2)).sum()
+        best = optimal_policy(labels).total_grasps
+        exact = grasps_per_object(labels, ExactPolicy(labels)).sum()
+        assert best <= two <= one <= base
+        assert exact == best
+        improved += one < base
+    assert improved > 0  # the property is not vacuous on this family
+
+
+def test_rollout_of_algorithm_1_never_above_it():
+    rng = np.random.default_rng(1201)
+    for _ in range(30):
+        labels = rng.integers(0, 3, size=(12, 6))
+        base = grasps_per_object(labels, IGPolicy(labels)).sum()
+        rolled = grasps_per_object(labels, RolloutPolicy(labels, base=IGPolicy(labels))).sum()
+        assert rolled <= base
+
+
+def test_turn_cost_by_hand():
+    cost = TurnCost(seconds_per_glance=2.0, seconds_per_degree=0.1)
+    assert cost(None, 0) == pytest.approx(2.0)
+    assert cost(0, 35) == pytest.approx(3.0)  # 10 degrees the short way round
+    assert cost(35, 18) == pytest.approx(19.0)  # 17 steps = 170 degrees
+    assert cost.total([0, 35, 18]) == pytest.approx(24.0)
+
+
+def _near_exact_likelihood(labels: np.ndarray, right: float = 0.998) -> np.ndarray:
+    n_obj, n_pose = labels.shape
+    k = int(labels.max()) + 1
+    lik = np.full((n_pose, n_obj, k), (1 - right) / (k - 1))
+    lik[np.arange(n_pose)[None, :], np.arange(n_obj)[:, None], labels] = right
+    return lik
+
+
+def test_sampled_rollout_escapes_the_greedy_trap():
+    # Under a near-exact model, grasping pose 0 first reaches 99% after 1.6 grasps on
+    # average, pose 1 first after 1.8 (the hand count above); 200 scenarios tell them apart.
+    lik = _near_exact_likelihood(GREEDY_TRAP)
+    policy = SampledRolloutPolicy(lik, n_candidates=2, n_samples=200, horizon=2, seed=3)
+    grasps = []
+    for o in range(5):
+        r = run(
+            BayesIdentifier(lik, confidence=0.99),
+            policy,
+            exact_measure(GREEDY_TRAP),
+            o,
+            np.random.default_rng(0),
+            n_actions=2,
+            budget=5,
+        )
+        assert r.answer == o
+        grasps.append(r.grasps)
+    assert grasps == [1, 2, 1, 2, 2]
+    eig = [
+        run(
+            BayesIdentifier(lik, confidence=0.99),
+            EIGPolicy(lik),
+            exact_measure(GREEDY_TRAP),
+            o,
+            np.random.default_rng(0),
+            n_actions=2,
+            budget=5,
+        ).grasps
+        for o in range(5)
+    ]
+    assert eig == [2, 2, 2, 2, 1]
+
+
+def test_sampled_rollout_is_reproducible():
+    rng = np.random.default_rng(7)
+    lik = rng.dirichlet(np.ones(4), size=(5, 6))  # (actions, hypotheses, observations)
+
+    def actions() -> list[tuple[int, ...]]:
+        policy = SampledRolloutPolicy(lik, n_samples=8, seed=5)
+        ident = BayesIdentifier(lik, confidence=0.9)
+        draws = np.random.default_rng(1)
+
+        def measure(h: int, a: int) -> int:
+            return int(draws.choice(4, p=lik[a, h]))
+
+        return [
+            run(ident, policy, measure, h, draws, n_actions=5, budget=8).actions for h in range(6)
+        ]
+
+    assert actions() == actions()
