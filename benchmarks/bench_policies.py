@@ -1,11 +1,14 @@
-"""Benchmark: the expected-information-gain policy against the optimum, and pose-choice cost.
+"""Benchmark: greedy and planning policies against the optimum, and pose-choice cost.
 
-Run with ``nox -s benchmark``.
+Run with ``nox -s benchmark`` (or ``python benchmarks/bench_policies.py --tables 200``).
 
-1. With exact measurements, the average grasps of the EIG policy (and of
-   Algorithm 1's IG policy) divided by the optimum's (the exhaustive search
-   of :func:`hapnb.references.optimal_policy`), on the published Table 1 and
-   on many seeded random label tables.
+1. With exact measurements, the average grasps of each policy (EIG, Algorithm
+   1's IG, the rollout of EIG, its rollout of depth 2, and the exact policy
+   within its budget; :mod:`hapnb.planning`) divided by the optimum's (the
+   exhaustive search of :func:`hapnb.references.optimal_policy`), on the
+   published Table 1 and on seeded random label tables of four families
+   (:data:`hapnb.optimum_gap.FAMILIES`), with the time per decision measured
+   side by side in the same run (a fresh policy per table: planning included).
 2. The time of one pose choice as the object set grows (100 to 10,000
    objects, 16 to 1,000 poses, 50 clusters), for the EIG policy (exact
    measurements) and for Algorithm 1, measured side by side, with the growth
@@ -20,48 +23,16 @@ import time
 import numpy as np
 
 from hapnb.datasets import load_published_labels
-from hapnb.identification import exact_measure
 from hapnb.information import choose_pose_ig
-from hapnb.references import optimal_policy
-from hapnb.strategies import (
-    EIGPolicy,
-    EliminationIdentifier,
-    IGPolicy,
-    expected_information_gain_exact,
-    run,
+from hapnb.optimum_gap import (
+    FAMILIES,
+    POLICIES,
+    exact_grasps,
+    random_table_ratios,
+    summarise_ratios,
 )
-
-
-def mean_grasps(labels: np.ndarray, policy: object) -> float:
-    """Average grasps of ``policy`` with hard elimination and exact measurements."""
-    measure = exact_measure(labels)
-    rng = np.random.default_rng(0)
-    n_obj, n_pose = labels.shape
-    return float(
-        np.mean(
-            [
-                run(
-                    EliminationIdentifier(labels),
-                    policy,
-                    measure,
-                    o,
-                    rng,
-                    n_actions=n_pose,
-                    budget=n_pose,
-                ).grasps
-                for o in range(n_obj)
-            ]
-        )
-    )
-
-
-def ratios(labels: np.ndarray) -> tuple[float, float]:
-    """(EIG / optimum, IG / optimum) average grasps on one table."""
-    best = optimal_policy(labels).mean_grasps
-    return (
-        mean_grasps(labels, EIGPolicy.from_labels(labels)) / best,
-        mean_grasps(labels, IGPolicy(labels)) / best,
-    )
+from hapnb.references import optimal_policy
+from hapnb.strategies import expected_information_gain_exact
 
 
 def best_time(func, repeats: int = 5) -> float:
@@ -77,30 +48,30 @@ def best_time(func, repeats: int = 5) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--tables", type=int, default=200)
+    parser.add_argument("--seed", type=int, default=2021)
     args = parser.parse_args()
 
     table1 = load_published_labels().to_numpy()
-    eig, ig = ratios(table1)
-    print(f"published Table 1: EIG / optimum = {eig:.4f}, IG / optimum = {ig:.4f}")
-    rng = np.random.default_rng(2021)
-    # Families: few clusters (hard, many ties) and a Table-1-like size.
-    for n_objects, n_poses, n_clusters in ((20, 8, 3), (23, 16, 4), (23, 16, 10)):
-        found = []
-        for _ in range(args.tables):
-            labels = rng.integers(0, n_clusters, size=(n_objects, n_poses))
-            found.append(ratios(labels))
-        found = np.array(found)
-        print(
-            f"{args.tables} random tables ({n_objects} objects x {n_poses} poses, "
-            f"{n_clusters} clusters):"
-        )
-        for name, col in (("EIG", 0), ("IG", 1)):
-            r = found[:, col]
-            print(
-                f"  {name} / optimum: mean {r.mean():.4f}, worst {r.max():.4f}, "
-                f"share within 2%: {np.mean(r <= 1.02):.3f}"
-            )
+    best = optimal_policy(table1).mean_grasps
+    print("published Table 1, average grasps / optimum:")
+    for name, make in POLICIES.items():
+        print(f"  {name:>18}: {exact_grasps(table1, make(table1)).mean() / best:.4f}")
 
+    frame = random_table_ratios(FAMILIES, n_tables=args.tables, seed=args.seed)
+    summary = summarise_ratios(frame)
+    print(f"{args.tables} random tables per family (seed {args.seed}), average grasps / optimum:")
+    print(
+        f"  {'family':>22} {'policy':>18} {'mean':>7} {'worst':>7} {'<=1%':>6} "
+        f"{'=opt':>6} {'ms/dec':>8} {'worst ms':>9}"
+    )
+    for r in summary.itertuples():
+        print(
+            f"  {r.family:>22} {r.policy:>18} {r.mean_ratio:7.4f} {r.worst_ratio:7.4f} "
+            f"{r.within_1pct:6.3f} {r.at_optimum:6.3f} {r.ms_per_decision:8.3f} "
+            f"{r.worst_ms_per_decision:9.3f}"
+        )
+
+    rng = np.random.default_rng(args.seed)
     print("one pose choice (full candidate set), seconds:")
     print(f"  {'objects':>8} {'poses':>6} {'EIG exact':>10} {'IG (Alg. 1)':>12}")
     timings = {}
