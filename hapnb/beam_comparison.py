@@ -19,7 +19,13 @@ grasp through its own model:
 
 Policies: the paper's variance rule (eqs. 1-3 on the expected raw FSR
 readings), expected information gain under the Bayesian model, Algorithm 1's
-IG on the descriptions, and random.
+IG on the descriptions, random, and the sampled rollout of EIG of
+:mod:`hapnb.planning` (expected glances to 99 %). ``EIG/time`` and
+``rollout/time`` plan in expected time under :data:`TURN_COST` (EIG's gain
+divided by the cost of the move, the rollout summing it).
+
+Every row also reports ``mean_seconds``: the time to a correct answer under
+:data:`TURN_COST`, each attempt starting at shift 0.
 """
 
 from __future__ import annotations
@@ -35,6 +41,7 @@ from tqdm.auto import tqdm
 from .beams import N_AOA, BeamDataset, build_beam_dataset, train_forest, tree_votes
 from .comparison import summarise_trials
 from .descriptions import GraspDescriber
+from .planning import SampledRolloutPolicy, TurnCost
 from .sim import Noise, simulate_grasps
 from .strategies import (
     BayesIdentifier,
@@ -50,6 +57,7 @@ from .strategies import (
 
 __all__ = [
     "BEAM_STRATEGIES",
+    "TURN_COST",
     "BeamSetup",
     "VotesIdentifier",
     "beam_setup",
@@ -67,7 +75,20 @@ BEAM_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("variance", "Bayes"),
     ("random", "Bayes"),
     ("EIG", "Bayes"),
+    ("rollout", "Bayes"),
+    ("EIG/time", "Bayes"),
+    ("rollout/time", "Bayes"),
 )
+
+#: The cost model of the beam gripper: an assumption, not from the beam paper (which
+#: reports no timings): 2 s to grasp, read and release, and 30 degrees per second of
+#: turning (the shorter way round). Set before any result was seen.
+TURN_COST = TurnCost(seconds_per_glance=2.0, seconds_per_degree=1 / 30, step=10.0, n_actions=N_AOA)
+
+#: The sampled rollout's bounds on the beams (324 hypotheses, 36 actions): fewer scenarios
+#: and a shorter horizon than the objects' defaults, set for run time (about 35 ms a decision
+#: on the 2-core machine) before any of its results was seen.
+BEAM_ROLLOUT: dict[str, int] = {"n_candidates": 3, "n_samples": 8, "horizon": 2}
 
 
 @dataclass
@@ -242,6 +263,13 @@ def _policy(kind: str, s: BeamSetup) -> Any:
         "random": RandomPolicy,
         "EIG": lambda: EIGPolicy(s.likelihood),
         "IG": lambda: IGPolicy(s.table),
+        "rollout": lambda: SampledRolloutPolicy(
+            s.likelihood, confidence=0.99, groups=s.groups, **BEAM_ROLLOUT
+        ),
+        "EIG/time": lambda: EIGPolicy(s.likelihood, cost=TURN_COST),
+        "rollout/time": lambda: SampledRolloutPolicy(
+            s.likelihood, confidence=0.99, groups=s.groups, cost=TURN_COST, **BEAM_ROLLOUT
+        ),
     }[kind]()
     return StartAt(inner, first=0)
 
@@ -270,10 +298,11 @@ def evaluate_beam_pair(
     correct = 0
     unidentified = 0
     grasps = []
+    seconds = []
     gave_up = 0
     for h in range(n):
         for _ in range(n_trials):
-            total, ok, attempts = 0, False, 0
+            total, time_spent, ok, attempts = 0, 0.0, False, 0
             while not ok and attempts < max_attempts:
                 r = run(ident, pol, measure, h, rng, n_actions=N_AOA, budget=budget)
                 ok = r.answer is not None and s.groups[r.answer] == s.groups[h]
@@ -281,12 +310,18 @@ def evaluate_beam_pair(
                     correct += ok
                     unidentified += r.answer is None
                 total += r.grasps
+                time_spent += TURN_COST.total(r.actions)
                 attempts += 1
             grasps.append(total)
+            seconds.append(time_spent)
             gave_up += not ok
-    return summarise_trials(
+    row = summarise_trials(
         policy, identifier, s.name, n_trials, correct, unidentified, n * n_trials, grasps, gave_up
     )
+    row["mean_seconds"] = float(np.mean(seconds))
+    row["trial_grasps"] = tuple(grasps)
+    row["trial_seconds"] = tuple(seconds)
+    return row
 
 
 def _beam_task(

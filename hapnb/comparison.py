@@ -32,6 +32,7 @@ from tqdm.auto import tqdm
 
 from .descriptions import GraspDescriber
 from .identification import exact_measure
+from .planning import ExactPolicy, RolloutPolicy, SampledRolloutPolicy
 from .references import expected_random_grasps, optimal_policy
 from .scenario2 import ClusterBank, wilson_interval
 from .sim import Noise
@@ -53,6 +54,7 @@ __all__ = [
     "expected_features",
     "gap_to_optimum",
     "object_setting",
+    "paired_grasp_ratio",
     "summarise_trials",
     "sweep",
 ]
@@ -67,6 +69,8 @@ OBJECT_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("random", "Bayes"),
     ("variance", "Bayes"),
     ("EIG", "Bayes"),
+    ("rollout", "elimination"),
+    ("rollout", "Bayes"),
 )
 
 
@@ -130,14 +134,18 @@ def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
     if identifier == "elimination":
         ident: Any = EliminationIdentifier(s.labels)
         eig = EIGPolicy.from_labels(s.labels)
+        # Plans on the descriptions as if measurements were exact, as IG does.
+        rollout: Callable[[], Any] = lambda: RolloutPolicy(s.labels, depth=2)
     else:
         ident = BayesIdentifier(s.likelihood, confidence=s.confidence)
         eig = EIGPolicy(s.likelihood)
+        rollout = lambda: SampledRolloutPolicy(s.likelihood, confidence=s.confidence)
     policies: dict[str, Callable[[], Any]] = {
         "IG": lambda: IGPolicy(s.labels),
         "random": RandomPolicy,
         "variance": lambda: VariancePolicy(s.expected),
         "EIG": lambda: eig,
+        "rollout": rollout,
     }
     return policies[policy](), ident
 
@@ -160,7 +168,9 @@ def evaluate_pair(
         ``accuracy``, ``acc_ci_low``/``acc_ci_high`` (Wilson 95 %),
         ``unidentified``, ``mean_grasps``, ``ci_low``/``ci_high`` (95 % of the mean),
         ``gave_up`` (trials still wrong after ``max_attempts`` attempts; they count
-        the grasps they spent, so ``mean_grasps`` is then a lower bound).
+        the grasps they spent, so ``mean_grasps`` is then a lower bound),
+        ``trial_grasps`` (the grasps of every trial, object by object, for
+        paired comparisons; see :func:`paired_grasp_ratio`).
     """
     pol, ident = _make(policy, identifier, setting)
     rng = np.random.default_rng(seed)
@@ -184,7 +194,7 @@ def evaluate_pair(
                 attempts += 1
             grasps.append(total)  # a trial that gave up counts what it spent: a lower bound
             gave_up += not ok
-    return summarise_trials(
+    row = summarise_trials(
         policy,
         identifier,
         setting.name,
@@ -195,6 +205,8 @@ def evaluate_pair(
         grasps,
         gave_up,
     )
+    row["trial_grasps"] = tuple(grasps)
+    return row
 
 
 def summarise_trials(
@@ -335,7 +347,13 @@ def gap_to_optimum(
     optimum = optimal_policy(labels).mean_grasps
     measure = exact_measure(labels)
     rng = np.random.default_rng(0)
-    policies: dict[str, Any] = {"IG": IGPolicy(labels), "EIG": EIGPolicy.from_labels(labels)}
+    policies: dict[str, Any] = {
+        "IG": IGPolicy(labels),
+        "EIG": EIGPolicy.from_labels(labels),
+        "rollout of EIG": RolloutPolicy(labels),
+        "rollout, depth 2": RolloutPolicy(labels, depth=2),
+        "exact (budget)": ExactPolicy(labels),
+    }
     if expected is not None:
         policies["variance"] = VariancePolicy(expected)
     rows = []
@@ -356,3 +374,78 @@ def gap_to_optimum(
     out = pd.DataFrame(rows).assign(table=name, optimum=optimum)
     out["gap"] = out["mean_grasps"] / out["optimum"] - 1
     return out[["table", "policy", "mean_grasps", "optimum", "gap"]]
+
+
+def paired_grasp_ratio(
+    table: pd.DataFrame,
+    uncertainty: str,
+    pair: tuple[str, str],
+    against: tuple[str, str],
+    *,
+    n_boot: int = 4000,
+    seed: int = 0,
+    column: str = "trial_grasps",
+) -> dict[str, Any]:
+    """Ratio of mean grasps of two pairs on the same trials, with a paired bootstrap 95 % interval.
+
+    (Or of any per-trial column, e.g. seconds.)
+
+    Trial i of both pairs is the same object and trial number, drawn from the
+    same test bank with the same seed. The bootstrap resamples trials (the same
+    indices for both pairs) and takes the ratio of the two means; the interval
+    is the 2.5 and 97.5 percentiles.
+
+    Parameters
+    ----------
+    table : DataFrame
+        Rows of :func:`evaluate_pair` (or :func:`sweep`), with ``trial_grasps``.
+    uncertainty : str
+        The setting.
+    pair, against : (policy, identifier)
+        Ratio = mean grasps of ``pair`` / mean grasps of ``against``.
+    n_boot : int, default=4000
+    seed : int, default=0
+    column : str, default="trial_grasps"
+        The per-trial column compared (``"trial_seconds"`` on the beams: time).
+
+    Returns
+    -------
+    dict
+        ``ratio``, ``ci_low``, ``ci_high``, ``trials``, ``n_boot``, ``seed``, and
+        both pairs' ``accuracy``.
+    """
+
+    def row(p: tuple[str, str]) -> pd.Series:
+        hit = table[
+            (table["uncertainty"] == uncertainty)
+            & (table["policy"] == p[0])
+            & (table["identifier"] == p[1])
+        ]
+        if len(hit) != 1:
+            raise ValueError(
+                f"expected one row of {p[0]} + {p[1]} at {uncertainty!r}; got {len(hit)}"
+            )
+        return hit.iloc[0]
+
+    a, b = row(pair), row(against)
+    ga, gb = np.asarray(a[column], float), np.asarray(b[column], float)
+    if ga.shape != gb.shape:
+        raise ValueError(f"the pairs ran different numbers of trials: {ga.size} and {gb.size}")
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, ga.size, size=(n_boot, ga.size))
+    boot = ga[idx].mean(axis=1) / gb[idx].mean(axis=1)
+    lo, hi = np.percentile(boot, [2.5, 97.5])
+    return {
+        "pair": f"{pair[0]} + {pair[1]}",
+        "against": f"{against[0]} + {against[1]}",
+        "uncertainty": uncertainty,
+        "quantity": column,
+        "ratio": float(ga.mean() / gb.mean()),
+        "ci_low": float(lo),
+        "ci_high": float(hi),
+        "trials": int(ga.size),
+        "n_boot": n_boot,
+        "seed": seed,
+        "accuracy": float(a["accuracy"]),
+        "against_accuracy": float(b["accuracy"]),
+    }

@@ -64,6 +64,8 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "orientation_levels": [0.0, 20.0],
             "sensor_levels": [10.0],
             "n_jobs": 1,
+            "n_random_tables": 3,
+            "n_boot": 200,
         },
     ),
     NotebookRun("09-comparison-beams.ipynb", {"n_trials": 1}, {"noise_scales": [1.0], "n_jobs": 1}),

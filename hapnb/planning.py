@@ -42,11 +42,11 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
-from scipy.special import logsumexp
+from scipy.special import logsumexp, xlogy
 
 from .information import TIE_TOLERANCE, encode_labels
 from .references import OptimalPolicy, label_classes, optimal_policy
-from .strategies import EIGPolicy, Identifier, Policy, expected_information_gain
+from .strategies import EIGPolicy, Identifier, Policy
 
 __all__ = [
     "ExactPolicy",
@@ -393,6 +393,8 @@ class SampledRolloutPolicy:
         self._seeds = np.random.SeedSequence(self.seed)
         self._rng = np.random.default_rng(self._seeds.spawn(1)[0])
         self._cum = np.cumsum(self.likelihood, axis=2)  # (A, H, O) for sampling outcomes
+        # H(O | h, a) in bits, once: the gain below is then one contraction per call.
+        self._cond_entropy = -xlogy(self.likelihood, self.likelihood).sum(axis=2) / np.log(2)
 
     def reset(self) -> None:
         """Forget the last action; a fresh child generator for the next identification."""
@@ -406,8 +408,17 @@ class SampledRolloutPolicy:
         mass = np.bincount(self._groups[keep], weights=np.exp(log_post))
         return mass.max() >= self.confidence
 
-    def _gains(self, log_post: np.ndarray, keep: np.ndarray, prev: int | None) -> np.ndarray:
-        gain = expected_information_gain(np.exp(log_post), self.likelihood[:, keep])
+    def _gains(
+        self, log_post: np.ndarray, lik: np.ndarray, ent: np.ndarray, prev: int | None
+    ) -> np.ndarray:
+        """I(H; O | a) of :func:`hapnb.strategies.expected_information_gain`, per unit cost.
+
+        ``lik`` and ``ent`` are the likelihood and H(O | h, a) of the kept
+        hypotheses: H(O | a) - sum_h pi(h) H(O | h, a), in bits.
+        """
+        post = np.exp(log_post)
+        marginal = np.einsum("h,aho->ao", post, lik)
+        gain = -xlogy(marginal, marginal).sum(axis=1) / np.log(2) - ent @ post
         if self.cost is not None:
             gain = gain / np.array([self._step_cost(prev, a) for a in range(gain.size)])
         return gain
@@ -416,6 +427,8 @@ class SampledRolloutPolicy:
         self,
         log_post: np.ndarray,
         keep: np.ndarray,
+        lik: np.ndarray,
+        ent: np.ndarray,
         truth: int,
         first: int,
         prev: int | None,
@@ -432,7 +445,7 @@ class SampledRolloutPolicy:
             if self._done(log_post, keep) or step == self.horizon - 1:
                 break
             prev = action
-            gain = self._gains(log_post, keep, prev)
+            gain = self._gains(log_post, lik, ent, prev)
             action = int(np.argmax(gain >= gain.max() - TIE_TOLERANCE))
         return total
 
@@ -446,7 +459,8 @@ class SampledRolloutPolicy:
         keep = np.flatnonzero(post >= self.prune * post.max())
         log_post = np.log(post[keep])
         log_post -= logsumexp(log_post)
-        gain = np.where(available, self._gains(log_post, keep, self.last), -np.inf)
+        lik, ent = self.likelihood[:, keep], self._cond_entropy[:, keep]
+        gain = np.where(available, self._gains(log_post, lik, ent, self.last), -np.inf)
         if not np.isfinite(gain).any() or gain.max() <= TIE_TOLERANCE:
             return None
         order = np.argsort(-gain, kind="stable")[: self.n_candidates]
@@ -456,7 +470,7 @@ class SampledRolloutPolicy:
         scores = [
             np.mean(
                 [
-                    self._simulate(log_post, keep, t, int(a), self.last, u)
+                    self._simulate(log_post, keep, lik, ent, t, int(a), self.last, u)
                     for t, u in zip(truths, uniforms, strict=True)
                 ]
             )

@@ -173,3 +173,42 @@ def test_sampled_rollout_is_reproducible():
         ]
 
     assert actions() == actions()
+
+
+def test_paired_ratio_by_hand():
+    import pandas as pd
+
+    from hapnb.comparison import paired_grasp_ratio
+
+    table = pd.DataFrame(
+        [
+            {"uncertainty": "x", "policy": "a", "identifier": "B", "accuracy": 1.0,
+             "trial_grasps": (2, 4, 6)},
+            {"uncertainty": "x", "policy": "b", "identifier": "B", "accuracy": 0.9,
+             "trial_grasps": (1, 2, 3)},
+            {"uncertainty": "x", "policy": "c", "identifier": "B", "accuracy": 0.9,
+             "trial_grasps": (1, 2)},
+        ]
+    )  # fmt: skip
+    out = paired_grasp_ratio(table, "x", ("a", "B"), ("b", "B"))
+    # Every trial of a takes twice b's grasps, so every resample's ratio is 2 (paired).
+    assert out["ratio"] == pytest.approx(2.0)
+    assert out["ci_low"] == pytest.approx(2.0)
+    assert out["ci_high"] == pytest.approx(2.0)
+    assert out["trials"] == 3
+    with pytest.raises(ValueError, match="different numbers of trials: 3 and 2"):
+        paired_grasp_ratio(table, "x", ("a", "B"), ("c", "B"))
+    with pytest.raises(ValueError, match="expected one row of d \\+ B at 'x'; got 0"):
+        paired_grasp_ratio(table, "x", ("d", "B"), ("b", "B"))
+
+
+def test_sampled_rollout_gain_is_the_strategies_gain():
+    from hapnb.strategies import expected_information_gain
+
+    rng = np.random.default_rng(11)
+    lik = rng.dirichlet(np.ones(5), size=(4, 7))
+    post = rng.dirichlet(np.ones(7))
+    policy = SampledRolloutPolicy(lik)
+    keep = np.arange(7)
+    got = policy._gains(np.log(post), lik, policy._cond_entropy[:, keep], None)
+    np.testing.assert_allclose(got, expected_information_gain(post, lik), atol=1e-12)
