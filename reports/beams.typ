@@ -166,3 +166,45 @@ candidates.
 
 #figure(image("figures/comparison_beams_sweep.png", width: 100%), caption: [Where each strategy breaks as the
 gripper noise grows. Simulated data.])
+
+= How close to the optimum
+
+#let pvo = csv("results/policies_vs_optimum.csv", row-type: dictionary)
+#let pvb = json("results/planning_vs_eig_beams.json")
+#let r3(x) = str(calc.round(x, digits: 3))
+#let r4(x) = str(calc.round(x, digits: 4))
+
+*With exact measurements.* The exact optimum is known for label tables with exact measurements (the exhaustive
+search of `hapnb.references.optimal_policy`). On seeded random tables (#pvo.first().tables per family) the
+greedy policies stay above it and the planning policies of `hapnb.planning` reach it. The rollout of EIG scores
+each action by greedy EIG's exact cost-to-go. The depth-2 rollout rolls out that rollout. The exact policy
+searches wherever a budget of reachable candidate sets, counted beforehand, allows. Each policy's average grasps
+divided by the optimum:
+
+#table(columns: 6, align: (left, left, right, right, right, right),
+  [family], [policy], [mean ratio], [worst ratio], [within 1%], [at the optimum],
+  ..pvo.map(r => (r.family, r.policy, r4(float(r.mean_ratio)), r4(float(r.worst_ratio)),
+    pct(float(r.within_1pct)), pct(float(r.at_optimum)))).flatten(),
+)
+
+*On the beams, with uncertainty and with the cost of turning.* The sampled rollout plans with the Bayesian
+identifier in expected glances to 99%. The `/time` variants plan in expected time instead. EIG's gain is divided
+by the cost of the move, and the rollout sums the costs of its scenarios. The cost model is an assumption, set
+before any result was seen, since the beam paper gives no timings: #pvb.cost_model.seconds_per_glance s per
+glance, plus #r3(pvb.cost_model.seconds_per_degree) s per degree turned, the shorter way round. Every row of
+the table above also carries `mean_seconds` under this model. Every start, the same bank and seed for every
+pair, with paired bootstrap 95% intervals over trials:
+
+#table(columns: 6, align: (left, left, left, right, right, right),
+  [pair], [against], [noise], [ratio (95% interval)], [accuracy], [accuracy, against],
+  ..pvb.comparisons.map(c => (c.pair, c.against, c.uncertainty,
+    (if c.quantity == "trial_seconds" [time] else [glances]) + [ ] + r3(c.ratio) + " (" + r3(c.ci_low) + "–" + r3(c.ci_high) + ")",
+    pct(c.accuracy), pct(c.against_accuracy))).flatten(),
+)
+#let saved = pvb.comparisons.filter(c => c.uncertainty == "1 x planned" and c.pair == "rollout/time + Bayes" and c.against == "variance + votes")
+#if saved.len() == 1 [
+  At the planned noise, the time-aware rollout with the Bayesian identifier takes #pct(saved.first().ratio) of the
+  time of the paper's variance rule with votes (a saving of #pct(1 - saved.first().ratio), 95% interval
+  #pct(1 - saved.first().ci_high) to #pct(1 - saved.first().ci_low)), at #pct(saved.first().accuracy) accuracy
+  against #pct(saved.first().against_accuracy). Simulated data.
+]

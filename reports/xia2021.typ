@@ -255,8 +255,46 @@ adaptive policy can reach (the exhaustive search of section 3):
   ..gaps.map(r => (r.table, r.policy, r2(float(r.mean_grasps)), pct(float(r.gap)))).flatten(),
 )
 On the published Table 1 the EIG policy (drawn below) and Algorithm 1 both reach the optimum. On random label
-tables neither stays within 2% of it: the benchmark `benchmarks/bench_policies.py` gives the ratios (see the
-closing note of the issue). A greedy one-step policy cannot be optimal in general.
+tables they do not (@optimum): a greedy one-step policy cannot be optimal in general.
 
 #figure(image("figures/policy_tree.png", width: 100%), caption: [The EIG policy on the published Table 1 as a
 decision tree: the pose grasped at each node, the cluster measured on each branch, the object at each leaf.])
+
+= How close to the optimum <optimum>
+
+#let pvo = csv("results/policies_vs_optimum.csv", row-type: dictionary)
+#let pvs = json("results/planning_vs_eig_objects.json")
+#let r4(x) = str(calc.round(x, digits: 4))
+
+Greedy policies choose the next grasp by one step of information. The policies of `hapnb.planning` plan in the
+expected number of grasps instead, and run through the same loop. The *rollout of EIG* scores every pose that
+splits the candidates by greedy EIG's exact cost-to-go on every branch, and grasps the pose with the least
+expected total. By the cost improvement property of rollout it is never worse than EIG. The *rollout of depth
+2* rolls out that rollout. The *exact policy* follows the exhaustive search of section 3 wherever the candidate
+sets reachable from the current set, counted before the search starts, fit a budget of 50,000. Beyond the budget
+it falls back to the rollout. With exact measurements, on seeded random label tables (#pvo.first().tables per
+family, each cell a uniformly drawn cluster), each policy's average grasps divided by the optimum of its table:
+
+#table(columns: 6, align: (left, left, right, right, right, right),
+  [family], [policy], [mean ratio], [worst ratio], [within 1%], [at the optimum],
+  ..pvo.map(r => (r.family, r.policy, r4(float(r.mean_ratio)), r4(float(r.worst_ratio)),
+    pct(float(r.within_1pct)), pct(float(r.at_optimum)))).flatten(),
+)
+The time per decision is measured by `benchmarks/bench_policies.py`, side by side for every policy in one run.
+
+*With uncertainty.* With the Bayesian identifier the planning policy is a sampled rollout. The 3 actions of
+largest EIG are each scored by 16 scenarios, all drawn from the policy's own seeded generator. Each scenario
+draws an object from the posterior and outcomes from the learnt likelihood, then follows greedy EIG for at most 3
+grasps. It counts the grasps until the posterior reaches 99%. The same trials as EIG + Bayes (same objects, trial
+numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
+
+#table(columns: 5, align: (left, right, right, right, right),
+  [uncertainty], [grasps, rollout / EIG (95% interval)], [accuracy, rollout + Bayes], [accuracy, EIG + Bayes], [trials],
+  ..pvs.pairs().map(((name, c)) => (name, r3(c.ratio) + " (" + r3(c.ci_low) + "–" + r3(c.ci_high) + ")",
+    pct(c.accuracy), pct(c.against_accuracy), str(c.trials))).flatten(),
+)
+#let u20 = pvs.at("±20°")
+At ±20° the goal (fewer grasps than EIG + Bayes at equal or better accuracy, at least 99%) is
+#if u20.ci_high < 1 and u20.accuracy >= calc.max(0.99, u20.against_accuracy) [met: the whole interval lies below 1]
+else if u20.ratio < 1 and u20.accuracy >= calc.max(0.99, u20.against_accuracy) [met by the point estimate only: the interval reaches 1 or beyond]
+else [not met]. Simulated data.
