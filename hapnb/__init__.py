@@ -26,6 +26,10 @@ beams, beam_plots
 strategies, comparison, beam_comparison, policy_tree
     One interface for every policy and identifier (Bayesian identification,
     expected information gain), and the side-by-side comparisons.
+planning, optimum_gap
+    Policies that plan in expected grasps or time (rollout of EIG, the exact
+    optimum within a budget, a sampled rollout under uncertainty), and their
+    ratio to the optimum on random label tables.
 sim
     The planar grasp simulator that provides raw readings.
 plotting, comparison_plots, results, paths, pipeline
