@@ -59,16 +59,20 @@ def main() -> None:
 
     frame = random_table_ratios(FAMILIES, n_tables=args.tables, seed=args.seed)
     summary = summarise_ratios(frame)
-    print(f"{args.tables} random tables per family (seed {args.seed}), average grasps / optimum:")
+    print(f"{args.tables} random tables per family (seed {args.seed}), average grasps / optimum;")
+    print(
+        "  ms/dec: wall time per decision over all tables (fresh policy per table); worst ms: "
+        "the slowest table's; 1st ms: the slowest first decision (policy built included)"
+    )
     print(
         f"  {'family':>22} {'policy':>18} {'mean':>7} {'worst':>7} {'<=1%':>6} "
-        f"{'=opt':>6} {'ms/dec':>8} {'worst ms':>9}"
+        f"{'=opt':>6} {'ms/dec':>8} {'worst ms':>9} {'1st ms':>8}"
     )
     for r in summary.itertuples():
         print(
             f"  {r.family:>22} {r.policy:>18} {r.mean_ratio:7.4f} {r.worst_ratio:7.4f} "
             f"{r.within_1pct:6.3f} {r.at_optimum:6.3f} {r.ms_per_decision:8.3f} "
-            f"{r.worst_ms_per_decision:9.3f}"
+            f"{r.worst_ms_per_decision:9.3f} {r.worst_first_ms:8.2f}"
         )
 
     rng = np.random.default_rng(args.seed)

@@ -96,7 +96,9 @@ def random_table_ratios(
     DataFrame
         One row per (family, table, policy): ``family``, ``table``, ``policy``,
         ``mean_grasps``, ``optimum``, ``ratio``, ``decisions`` (grasps chosen),
-        ``seconds`` (wall time of the table's runs, building the policy included).
+        ``seconds`` (wall time of the table's runs, building the policy included),
+        ``first_seconds`` (building a fresh policy and its first decision on
+        the full set, timed apart: the decision with the most planning).
     """
     if n_tables < 1:
         raise ValueError(f"n_tables must be at least 1; got {n_tables}")
@@ -110,6 +112,12 @@ def random_table_ratios(
             labels = rng.integers(0, n_clu, size=(n_obj, n_pose))
             optimum = optimal_policy(labels).mean_grasps
             for name, make in policies.items():
+                # The first decision of a fresh policy on the full set: the slowest one.
+                start = time.perf_counter()
+                make(labels).choose(
+                    EliminationIdentifier(labels), np.ones(n_pose, bool), np.random.default_rng(0)
+                )
+                first = time.perf_counter() - start
                 start = time.perf_counter()
                 grasps = exact_grasps(labels, make(labels))
                 seconds = time.perf_counter() - start
@@ -123,6 +131,7 @@ def random_table_ratios(
                         "ratio": float(grasps.mean()) / optimum,
                         "decisions": int(grasps.sum()),
                         "seconds": seconds,
+                        "first_seconds": first,
                     }
                 )
             bar.update()
@@ -139,7 +148,8 @@ def summarise_ratios(frame: pd.DataFrame, *, timed: bool = True) -> pd.DataFrame
         From :func:`random_table_ratios`.
     timed : bool, default=True
         Add ``ms_per_decision`` (total time over total decisions) and
-        ``worst_ms_per_decision`` (the slowest table's). Leave out of files
+        ``worst_ms_per_decision`` (the slowest table's) and ``worst_first_ms``
+        (the slowest first decision, policy built included). Leave out of files
         meant to be identical from run to run.
 
     Returns
@@ -160,9 +170,10 @@ def summarise_ratios(frame: pd.DataFrame, *, timed: bool = True) -> pd.DataFrame
         seconds=("seconds", "sum"),
         decisions=("decisions", "sum"),
         worst_ms_per_decision=("_ms", "max"),
+        worst_first_ms=("first_seconds", lambda x: 1000 * float(np.max(x))),
     ).reset_index()
     out["ms_per_decision"] = 1000 * out["seconds"] / out["decisions"]
     out = out.drop(columns=["seconds", "decisions"])
     if not timed:
-        out = out.drop(columns=["ms_per_decision", "worst_ms_per_decision"])
+        out = out.drop(columns=["ms_per_decision", "worst_ms_per_decision", "worst_first_ms"])
     return out
