@@ -200,7 +200,17 @@ def test_gap_to_optimum_is_never_negative(table1):
 
     gaps = gap_to_optimum(table1.to_numpy(), "published")
     assert (gaps["gap"] >= -1e-12).all()
-    assert set(gaps["policy"]) == {"IG", "EIG", "random (exact expectation)"}
+    assert set(gaps["policy"]) == {
+        "IG",
+        "EIG",
+        "rollout of EIG",
+        "rollout, depth 2",
+        "exact (budget)",
+        "random (exact expectation)",
+    }
+    assert gaps.loc[gaps["policy"] == "exact (budget)", "gap"].iloc[0] == pytest.approx(
+        0, abs=1e-12
+    )
     by_policy = gaps.set_index("policy")["mean_grasps"]
     assert by_policy["random (exact expectation)"] > by_policy["IG"]
 
