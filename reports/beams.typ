@@ -188,7 +188,8 @@ divided by the optimum:
 )
 
 *On the beams, with uncertainty and with the cost of turning.* The sampled rollout plans with the Bayesian
-identifier in expected glances to 99%. The `/time` variants plan in expected time instead. EIG's gain is divided
+identifier in expected glances to 99%, with fewer scenarios and a shorter horizon than on the objects
+(`BEAM_ROLLOUT`, set for run time). The `/time` variants plan in expected time instead. EIG's gain is divided
 by the cost of the move, and the rollout sums the costs of its scenarios. The cost model is an assumption, set
 before any result was seen, since the beam paper gives no timings: #pvb.cost_model.seconds_per_glance s per
 glance, plus #r3(pvb.cost_model.seconds_per_degree) s per degree turned, the shorter way round. Every row of

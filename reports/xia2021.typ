@@ -271,7 +271,7 @@ expected number of grasps instead, and run through the same loop. The *rollout o
 splits the candidates by greedy EIG's exact cost-to-go on every branch, and grasps the pose with the least
 expected total. By the cost improvement property of rollout it is never worse than EIG. The *rollout of depth
 2* rolls out that rollout. The *exact policy* follows the exhaustive search of section 3 wherever the candidate
-sets reachable from the current set, counted before the search starts, fit a budget of 50,000. Beyond the budget
+sets reachable from the current set, counted before the search starts, fit a budget (`ExactPolicy.max_states`). Beyond the budget
 it falls back to the rollout. With exact measurements, on seeded random label tables (#pvo.first().tables per
 family, each cell a uniformly drawn cluster), each policy's average grasps divided by the optimum of its table:
 
@@ -282,10 +282,11 @@ family, each cell a uniformly drawn cluster), each policy's average grasps divid
 )
 The time per decision is measured by `benchmarks/bench_policies.py`, side by side for every policy in one run.
 
-*With uncertainty.* With the Bayesian identifier the planning policy is a sampled rollout. The 3 actions of
-largest EIG are each scored by 16 scenarios, all drawn from the policy's own seeded generator. Each scenario
-draws an object from the posterior and outcomes from the learnt likelihood, then follows greedy EIG for at most 3
-grasps. It counts the grasps until the posterior reaches 99%. The same trials as EIG + Bayes (same objects, trial
+*With uncertainty.* With the Bayesian identifier the planning policy is a sampled rollout
+(`SampledRolloutPolicy`, at its default bounds). The few actions of largest EIG are each scored by a bounded
+number of scenarios, all drawn from the policy's own seeded generator. Each scenario draws an object from the
+posterior and outcomes from the learnt likelihood, then follows greedy EIG for a bounded number of grasps. It
+counts the grasps until the posterior reaches 99%. The same trials as EIG + Bayes (same objects, trial
 numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
 
 #table(columns: 5, align: (left, right, right, right, right),
