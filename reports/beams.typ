@@ -202,10 +202,15 @@ pair, with paired bootstrap 95% intervals over trials:
     (if c.quantity == "trial_seconds" [time] else [glances]) + [ ] + r3(c.ratio) + " (" + r3(c.ci_low) + "–" + r3(c.ci_high) + ")",
     pct(c.accuracy), pct(c.against_accuracy))).flatten(),
 )
-#let saved = pvb.comparisons.filter(c => c.uncertainty == "1 x planned" and c.pair == "rollout/time + Bayes" and c.against == "variance + votes")
-#if saved.len() == 1 [
-  At the planned noise, the time-aware rollout with the Bayesian identifier takes #pct(saved.first().ratio) of the
-  time of the paper's variance rule with votes (a saving of #pct(1 - saved.first().ratio), 95% interval
-  #pct(1 - saved.first().ci_high) to #pct(1 - saved.first().ci_low)), at #pct(saved.first().accuracy) accuracy
-  against #pct(saved.first().against_accuracy). Simulated data.
-]
+#let timed(against) = pvb.comparisons.filter(c => c.uncertainty == "1 x planned" and c.pair == "rollout/time + Bayes" and c.against == against)
+#for against in ("variance + votes", "variance + Bayes") {
+  let hit = timed(against)
+  if hit.len() == 1 {
+    let c = hit.first()
+    [At the planned noise, against the variance rule with #against.split(" + ").at(1): the time-aware rollout
+    with the Bayesian identifier takes #pct(c.ratio) of its time (95% interval #pct(c.ci_low) to
+    #pct(c.ci_high)), #if c.ci_high < 1 [a saving] else if c.ci_low > 1 [longer, not a saving] else [no clear difference], at
+    #pct(c.accuracy) accuracy against #pct(c.against_accuracy). ]
+  }
+}
+Simulated data; the time depends on the assumed cost model.
