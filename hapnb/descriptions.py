@@ -589,6 +589,10 @@ class _Restricted:
     policy: Any
     mask: np.ndarray
 
+    def reset(self) -> None:
+        """Reset the wrapped policy for a new trial."""
+        self.policy.reset()
+
     def choose(
         self, identifier: Any, available: np.ndarray, rng: np.random.Generator
     ) -> int | None:

@@ -26,6 +26,7 @@ __all__ = [
     "MAX_OPTIMAL_STATES",
     "OptimalPolicy",
     "expected_random_grasps",
+    "label_classes",
     "optimal_policy",
     "random_grasps_distribution",
 ]
@@ -192,6 +193,31 @@ class OptimalPolicy:
 MAX_OPTIMAL_STATES = 200_000
 
 
+def label_classes(codes: np.ndarray) -> list[list[int]]:
+    """The candidate sets of a table as bit masks: one mask per (pose, cluster).
+
+    Parameters
+    ----------
+    codes : ndarray of shape (n_objects, n_poses)
+        Integer labels (assumed valid, e.g. from :func:`hapnb.information.encode_labels`).
+
+    Returns
+    -------
+    list of list of int
+        ``out[p]`` holds, for each cluster present at pose ``p`` (in order of
+        first appearance), the bit mask (bit ``i`` = object row ``i``) of the
+        objects with that cluster there. A candidate set ``S`` splits at pose
+        ``p`` into the non-empty ``S & m`` for ``m`` in ``out[p]``.
+    """
+    out: list[list[int]] = []
+    for pose in range(codes.shape[1]):
+        classes: dict[int, int] = {}
+        for obj, code in enumerate(codes[:, pose].tolist()):
+            classes[code] = classes.get(code, 0) | (1 << obj)
+        out.append(list(classes.values()))
+    return out
+
+
 def optimal_policy(labels: npt.ArrayLike, *, max_states: int = MAX_OPTIMAL_STATES) -> OptimalPolicy:
     """Find the adaptive policy with the least average number of grasps.
 
@@ -236,12 +262,7 @@ def optimal_policy(labels: npt.ArrayLike, *, max_states: int = MAX_OPTIMAL_STATE
         raise ValueError(f"max_states must be an integer >= 1; got {max_states!r}")
     codes, _ = encode_labels(labels)
     n_objects, n_poses = codes.shape
-    pose_classes: list[list[int]] = []
-    for pose in range(n_poses):
-        classes: dict[int, int] = {}
-        for obj, code in enumerate(codes[:, pose].tolist()):
-            classes[code] = classes.get(code, 0) | (1 << obj)
-        pose_classes.append(list(classes.values()))
+    pose_classes = label_classes(codes)
 
     full = (1 << n_objects) - 1
     # Breadth-first enumeration of the reachable sets with two or more candidates.
