@@ -21,7 +21,7 @@ a dask cluster.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -275,6 +275,7 @@ def sweep(
     n_trials: int,
     seed: int,
     strategies: Sequence[tuple[str, str]] = OBJECT_STRATEGIES,
+    planning_in: Collection[str] | None = None,
     n_jobs: int = 2,
     progress: bool = True,
 ) -> pd.DataFrame:
@@ -291,6 +292,9 @@ def sweep(
         (setting k uses ``seed + 1000 k``).
     strategies : sequence of (policy, identifier)
         The pairs.
+    planning_in : collection of str, optional
+        Run the planning pairs (policy ``"rollout"``, the costliest) only in the
+        settings of these names; in every setting by default.
     n_jobs : int, default=2
         joblib workers (the backend in force decides where they run).
     progress : bool, default=True
@@ -311,7 +315,11 @@ def sweep(
             bank_size,
             seed + 1000 * k,
             n_trials,
-            strategies,
+            [
+                pair
+                for pair in strategies
+                if planning_in is None or pair[0] != "rollout" or name in planning_in
+            ],
         )
         for k, (name, noise) in enumerate(settings)
     )
