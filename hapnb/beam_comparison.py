@@ -284,8 +284,13 @@ def evaluate_beam_pair(
     tau: float = 0.15,
     budget: int = 10,
     max_attempts: int = 20,
+    start_stride: int = 1,
 ) -> dict[str, Any]:
-    """Accuracy and grasps to a correct answer (restarting after failures) from all 324 starts."""
+    """Accuracy and grasps to a correct answer (restarting after failures) from the starts.
+
+    Every ``start_stride``-th of the 324 starts is run (all of them by default; the
+    notebooks' smoke runs take fewer), each trial restarting up to ``max_attempts`` times.
+    """
     rng = np.random.default_rng(seed)
     ident, pol = _identifier(identifier, s, tau), _policy(policy, s)
     cls = _shifted(len(s.groups) // N_AOA)
@@ -295,12 +300,13 @@ def evaluate_beam_pair(
         return int(rows[rng.integers(rows.size)])
 
     n = len(s.groups)
+    starts = range(0, n, start_stride)
     correct = 0
     unidentified = 0
     grasps = []
     seconds = []
     gave_up = 0
-    for h in range(n):
+    for h in starts:
         for _ in range(n_trials):
             total, time_spent, ok, attempts = 0, 0.0, False, 0
             while not ok and attempts < max_attempts:
@@ -316,7 +322,15 @@ def evaluate_beam_pair(
             seconds.append(time_spent)
             gave_up += not ok
     row = summarise_trials(
-        policy, identifier, s.name, n_trials, correct, unidentified, n * n_trials, grasps, gave_up
+        policy,
+        identifier,
+        s.name,
+        n_trials,
+        correct,
+        unidentified,
+        len(starts) * n_trials,
+        grasps,
+        gave_up,
     )
     row["mean_seconds"] = float(np.mean(seconds))
     row["trial_grasps"] = tuple(grasps)
@@ -325,12 +339,26 @@ def evaluate_beam_pair(
 
 
 def _beam_task(
-    name: str, noise: Noise, seed: int, n_trials: int, strategies: tuple[tuple[str, str], ...]
+    name: str,
+    noise: Noise,
+    seed: int,
+    n_trials: int,
+    strategies: tuple[tuple[str, str], ...],
+    max_attempts: int,
+    start_stride: int,
 ) -> list[dict[str, Any]]:
     setup = beam_setup(name, noise, seed=seed)
     rows = []
     for policy, identifier in strategies:
-        row = evaluate_beam_pair(policy, identifier, setup, n_trials, seed=seed + 100)
+        row = evaluate_beam_pair(
+            policy,
+            identifier,
+            setup,
+            n_trials,
+            seed=seed + 100,
+            max_attempts=max_attempts,
+            start_stride=start_stride,
+        )
         row["sensor_noise"] = noise.sensor_noise
         rows.append(row)
     return rows
@@ -342,16 +370,21 @@ def beam_sweep(
     seed: int,
     n_trials: int = 1,
     strategies: tuple[tuple[str, str], ...] = BEAM_STRATEGIES,
+    max_attempts: int = 20,
+    start_stride: int = 1,
     n_jobs: int = 2,
     progress: bool = True,
 ) -> pd.DataFrame:
     """Every beam strategy under every noise setting, one joblib task per setting.
 
+    ``max_attempts`` and ``start_stride`` are passed to :func:`evaluate_beam_pair`.
+
     Works under any joblib backend (``joblib.parallel_config(backend="dask")`` for a
     cluster); shows a progress bar over settings.
     """
     tasks = (
-        delayed(_beam_task)(name, noise, seed, n_trials, strategies) for name, noise in settings
+        delayed(_beam_task)(name, noise, seed, n_trials, strategies, max_attempts, start_stride)
+        for name, noise in settings
     )
     rows: list[dict[str, Any]] = []
     for part in tqdm(

@@ -92,7 +92,17 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "n_boot": 200,
         },
     ),
-    NotebookRun("09-comparison-beams.ipynb", {"n_trials": 1}, {"noise_scales": [1.0], "n_jobs": 1}),
+    NotebookRun(
+        "09-comparison-beams.ipynb",
+        {"n_trials": 1},
+        {
+            "noise_scales": [1.0],
+            "n_jobs": 1,
+            "n_boot": 200,
+            "max_attempts": 2,
+            "start_stride": 27,
+        },
+    ),
 )
 
 #: Typst sources in ``reports/`` compiled to PDFs of the same name.
