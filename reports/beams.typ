@@ -70,7 +70,7 @@ with another member. Simulated data.])
 (`hapnb.beam_confusions`): a symmetric repeat (the named pair is the same physical grasp), insufficient
 contact (fewer than 3 contact points on the finger links: the sensors see where the two fingers stop and
 nothing of the shape between; the threshold was set after seeing the counts of contact points, of which
-#cc.contact_points.pairs().map(p => p.at(1) + " grasps touch at " + p.at(0)).join(", ")), or a portion that
+#cc.contact_points.pairs().map(p => str(p.at(1)) + " grasps touch at " + p.at(0)).join(", ")), or a portion that
 reads like a part of another pair. Of the 324 test grasps,
 #cc.by_cause_324.pairs().map(p => str(p.at(1)) + " are confused by " + p.at(0).replace("_", " ")).join(", ").
 Among the 207 unique pairs, *#cc.confused_pairs_207 are confused* (the paper: #cc.paper_confused_pairs_207).
