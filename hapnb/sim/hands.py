@@ -161,6 +161,11 @@ class Hand:
         return [c for c in self.sensor_columns if not c.endswith("_angle")]
 
     @property
+    def pad_area(self) -> float:
+        """One sensor pad's area, m^2."""
+        return self.pad_length * self.width * 1e-6
+
+    @property
     def n_pads(self) -> int:
         """Number of sensor pads over all fingers."""
         return sum(len(link.sensors) for f in self.fingers for link in f.links)

@@ -124,8 +124,6 @@ class Scene:
         Body id of the object (or member).
     free : bool
         Whether the object has a free joint (stands on the table).
-    pad_area : float
-        One pad's area, m^2.
     proximal_qpos, tendon_ids, actuator_ids : ndarray of int
         Per finger: the first joint's qpos address, its tendon, its servo.
     joint_qpos : list of ndarray
@@ -140,7 +138,6 @@ class Scene:
     hand: Hand
     object_body: int
     free: bool
-    pad_area: float
     proximal_qpos: np.ndarray
     tendon_ids: np.ndarray
     actuator_ids: np.ndarray
@@ -319,7 +316,6 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         hand=hand,
         object_body=body,
         free=catalogue.mount == "table",
-        pad_area=hand.pad_length * hand.width * _MM**2,
         proximal_qpos=np.array(
             [model.jnt_qposadr[model.joint(f"{f.name}_j0").id] for f in hand.fingers]
         ),

@@ -129,10 +129,13 @@ def _yaw_quat(yaw: np.ndarray) -> np.ndarray:
     )
 
 
-def _mount(yaw: float, u: float, v: float, height: float) -> tuple[np.ndarray, np.ndarray]:
-    c, s = math.cos(yaw), math.sin(yaw)
-    pos = np.array([c * u - s * v, s * u + c * v, height]) * _MM
-    return pos, _yaw_quat(np.array([yaw]))[0]
+def _mount(
+    yaw: np.ndarray, u: np.ndarray, v: np.ndarray, height: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Mocap position (m) and quaternion of the mount at hand-frame (u, v) mm, turned by yaw."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    pos = np.column_stack([c * u - s * v, s * u + c * v, height]) * _MM
+    return pos, _yaw_quat(np.atleast_1d(yaw))
 
 
 def _standoff(
@@ -153,13 +156,13 @@ def _standoff(
         for k in range(max_steps + 1):
             mujoco.mj_setState(model, data, state0, _STATE)
             pos, quat = _mount(
-                float(yaw[i]),
-                -scene.hand.object_distance - k * step_mm - offset_mm[i, 0],
-                -offset_mm[i, 1],
-                float(heights[i]),
+                yaw[i : i + 1],
+                -scene.hand.object_distance - k * step_mm - offset_mm[i : i + 1, 0],
+                -offset_mm[i : i + 1, 1],
+                heights[i : i + 1],
             )
-            data.mocap_pos[scene.mocap_id] = pos
-            data.mocap_quat[scene.mocap_id] = quat
+            data.mocap_pos[scene.mocap_id] = pos[0]
+            data.mocap_quat[scene.mocap_id] = quat[0]
             mujoco.mj_kinematics(model, data)
             mujoco.mj_collision(model, data)
             geoms = np.array([(c.geom1, c.geom2) for c in data.contact[: data.ncon]]).reshape(-1, 2)
@@ -232,11 +235,9 @@ def settle_grasps(
     yaw = -np.radians(angle_deg)
     heights = np.array([grasp_height(catalogue, int(k), hand) for k in height_index])
     standoff = _standoff(scene, data, state0, yaw, heights, offset_mm)
-    u = -hand.object_distance - standoff - offset_mm[:, 0]
-    v = -offset_mm[:, 1]
-    c, s = np.cos(yaw), np.sin(yaw)
-    mocap_pos = np.column_stack([c * u - s * v, s * u + c * v, heights]) * _MM
-    mocap_quat = _yaw_quat(yaw)
+    mocap_pos, mocap_quat = _mount(
+        yaw, -hand.object_distance - standoff - offset_mm[:, 0], -offset_mm[:, 1], heights
+    )
 
     n_step = round((hand.close_time + hand.settle_time) / DT)
     t = np.minimum(np.arange(1, n_step + 1) * DT / hand.close_time, 1.0)
@@ -283,6 +284,14 @@ def settle_grasps(
     sigma = hand.spread * _MM
     hand_geoms = set(scene.hand_geoms.tolist())
     act_force = np.empty((n, len(hand.fingers)))
+    # Within 1 degree of a joint's upper limit counts as at the limit.
+    upper = [
+        np.array(
+            [model.jnt_range[model.joint(f"{f.name}_j{j}").id][1] for j in range(len(f.links))]
+        )
+        - math.radians(1.0)
+        for f in hand.fingers
+    ]
     wrench = np.zeros(6)
     for i in range(n):
         mujoco.mj_setState(model, data, final[i], _STATE)
@@ -334,12 +343,8 @@ def settle_grasps(
         act_force[i] = data.actuator_force[scene.actuator_ids]
         for k in np.flatnonzero(~touching):
             touching[k] = _near(model, data, finger_geoms[k], scene.object_geoms, 0.5 * _MM)
-        for k, f in enumerate(hand.fingers):
-            at_limit = any(
-                data.qpos[adr]
-                >= model.jnt_range[model.joint(f"{f.name}_j{j}").id][1] - math.radians(1.0)
-                for j, adr in enumerate(scene.joint_qpos[k])
-            )
+        for k in range(len(hand.fingers)):
+            at_limit = bool((data.qpos[scene.joint_qpos[k]] >= upper[k]).any())
             if touching[k] and act_force[i, k] >= 0.95 * hand.torque_limit:
                 stops[i, k] = "torque"
             elif at_limit:
@@ -520,7 +525,7 @@ def simulate_grasps(
 
     tactile_noise = rng.standard_normal(force.shape) * noise.sensor_noise
     encoder_noise = rng.standard_normal(encoders.shape) * noise.encoder_noise
-    area = the_hand.pad_length * the_hand.width * _MM**2
+    area = the_hand.pad_area
     if the_hand.sensor_kind == "takktile":
         tactile = TAKKTILE_MODEL.read(force, area, tactile_noise)
     else:
