@@ -169,6 +169,27 @@ def test_fingers_settle_by_the_end_of_every_beam_grasp(beams_diag):
     assert speeds.max() < SETTLE_SPEED
 
 
+def test_a_box_rocking_on_the_table_counts_as_settled():
+    # The cuboid can (object 6) resting on its four corners rocks in a limit cycle of the
+    # soft contacts (up to 0.02 rad/s, a 40 ms period) while its pose stays put; with the
+    # fingers closing above it on air, the grasp must end once they are still, not run
+    # out its time because of the rocking.
+    from hapnb.sim.hands import get_hand
+    from hapnb.sim.simulate import settle_grasps
+
+    hand = get_hand("reflex-takktile")
+    out = settle_grasps(
+        load_catalogue("xia2021-objects"), hand, 6, np.array([1]), np.array([0.0]), np.zeros((1, 2))
+    )
+    print(
+        f"box under fingers on air: stops {list(out.stops[0])}, ended at {out.duration_s[0]:.3f} s"
+        f" of {hand.close_time + hand.settle_time:.3f}, object speed {out.object_speed[0]:.4f} m/s"
+    )
+    assert set(out.stops[0]) == {"joint_limit"}
+    assert out.duration_s[0] < hand.close_time + hand.settle_time - 0.1
+    assert out.object_shift_mm[0] < 0.01
+
+
 def test_fingers_that_close_on_air_stop_at_a_joint_limit(xia, beams_diag):
     # A finger that touches nothing is stopped by a joint limit, not mid-travel by friction.
     stops, speeds = [], []

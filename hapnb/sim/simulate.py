@@ -225,8 +225,11 @@ def _object_speed(scene: Scene, qvel: np.ndarray) -> np.ndarray:
 
 
 #: A grasp counts as settled once every finger's joints turn slower than ``SETTLE_SPEED``
-#: (rad/s), the object moves slower than ``SETTLE_OBJECT_SPEED`` (m/s, see
-#: :func:`_object_speed`) and every servo is saturated (its ramp is at least
+#: (rad/s), the object has moved slower than ``SETTLE_OBJECT_SPEED`` (m/s, see
+#: :func:`_object_speed`) on average over the last ``SETTLE_HOLD`` (its displacement over
+#: the hold, not its speed at the step: a box resting on its four corners rocks in a
+#: limit cycle of MuJoCo's soft contacts, at up to 0.02 rad/s and a period of 40 ms,
+#: while its pose stays put to the micrometre) and every servo is saturated (its ramp is at least
 #: ``torque_limit / servo_gain`` ahead of its tendon, or over), for ``SETTLE_HOLD`` seconds
 #: on end. A saturated servo pulls with its limit whatever the ramp does next, so a settled
 #: grasp's inputs no longer change and its state is an equilibrium: the rest of the hold
@@ -239,12 +242,18 @@ SETTLE_CHUNK = 0.04
 
 
 def _settled_steps(
-    scene: Scene, states: np.ndarray, ctrl: np.ndarray, ramp_over: np.ndarray
-) -> np.ndarray:
+    scene: Scene,
+    states: np.ndarray,
+    ctrl: np.ndarray,
+    ramp_over: np.ndarray,
+    earlier: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
     """Whether each step of each grasp is still: shape (n, nstep) of ``states`` (n, nstep, nstate).
 
     ``ctrl`` holds the servo targets of those steps, (nstep, n_fingers); ``ramp_over`` whether
-    the ramp has ended at each step, (nstep,).
+    the ramp has ended at each step, (nstep,). ``earlier`` holds each grasp's velocities of
+    the steps before these, (n, hold - 1, nv): the object's speed at a step is its mean over
+    the hold that ends there. Returns the still steps and the velocities to carry on.
     """
     model, hand = scene.model, scene.hand
     nq, nv = model.nq, model.nv
@@ -255,7 +264,13 @@ def _settled_steps(
         None, :, None
     ]
     still = (_finger_speed(scene, qvel) < SETTLE_SPEED) & saturated
-    return still.all(axis=-1) & (_object_speed(scene, qvel) < SETTLE_OBJECT_SPEED)
+    window = earlier.shape[1] + 1
+    both = np.concatenate([earlier, qvel], axis=1)
+    total = np.cumsum(both, axis=1)
+    total = np.concatenate([np.zeros_like(total[:, :1]), total], axis=1)
+    mean = (total[:, window:] - total[:, :-window]) / window
+    moving = _object_speed(scene, mean) >= SETTLE_OBJECT_SPEED
+    return still.all(axis=-1) & ~moving, both[:, len(both[0]) - window + 1 :]
 
 
 def _roll_until_settled(
@@ -290,6 +305,7 @@ def _roll_until_settled(
     final = np.tile(state0, (n, 1))
     steps = np.zeros(n, dtype=int)
     still_for = np.zeros(n, dtype=int)
+    earlier = np.zeros((n, hold - 1, model.nv))  # at rest before the first step
     active = np.arange(n)
     start = 0
     while start < n_step and len(active):
@@ -311,7 +327,9 @@ def _roll_until_settled(
         )
         final[active] = state[:, -1, :]
         steps[active] = stop
-        still = _settled_steps(scene, state, ctrl[start:stop], ramp_over[start:stop])
+        still, earlier[active] = _settled_steps(
+            scene, state, ctrl[start:stop], ramp_over[start:stop], earlier[active]
+        )
         # Steps still on end, counted back from the chunk's last step, carried over chunks.
         moving = ~still
         last_moving = np.where(
