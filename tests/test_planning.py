@@ -184,13 +184,78 @@ def test_paired_ratio_by_hand():
         paired_grasp_ratio(table, "x", ("d", "B"), ("b", "B"))
 
 
-def test_sampled_rollout_gain_is_the_strategies_gain():
-    from hapnb.strategies.gains import expected_information_gain
+def test_information_gain_matches_the_written_out_sum_and_its_restriction():
+    # I(H; O | a) = sum_h sum_o pi(h) P(o|h,a) log2(P(o|h,a) / P(o|a)), written out here.
+    from hapnb.strategies.gains import InformationGain
 
     rng = np.random.default_rng(11)
     lik = rng.dirichlet(np.ones(5), size=(4, 7))
     post = rng.dirichlet(np.ones(7))
-    policy = SampledRolloutPolicy(lik)
-    keep = np.arange(7)
-    got = policy._gains(np.log(post), lik, policy._cond_entropy[:, keep], None)
-    np.testing.assert_allclose(got, expected_information_gain(post, lik), atol=1e-12)
+
+    def by_hand(pi, p):
+        out = []
+        for a in range(p.shape[0]):
+            marg = [sum(pi[h] * p[a, h, o] for h in range(len(pi))) for o in range(p.shape[2])]
+            out.append(
+                sum(
+                    pi[h] * p[a, h, o] * np.log2(p[a, h, o] / marg[o])
+                    for h in range(len(pi))
+                    for o in range(p.shape[2])
+                )
+            )
+        return np.array(out)
+
+    np.testing.assert_allclose(InformationGain(lik)(post), by_hand(post, lik), atol=1e-12)
+    keep = np.array([0, 2, 3, 6])
+    sub = post[keep] / post[keep].sum()
+    np.testing.assert_allclose(
+        InformationGain(lik).restricted(keep)(sub), by_hand(sub, lik[:, keep]), atol=1e-12
+    )
+    policy = SampledRolloutPolicy(lik)  # the rollout's base gain is the same measure
+    np.testing.assert_allclose(
+        policy._gains(post[None], policy._gain, np.array([-1]))[0], by_hand(post, lik), atol=1e-12
+    )
+
+
+def test_sampled_rollout_scenarios_side_by_side_equal_one_at_a_time():
+    # The scenarios run side by side; here each is written out alone, step by step.
+    from scipy.special import logsumexp
+
+    from hapnb.strategies.gains import InformationGain
+    from hapnb.strategies.planning import TurnCost
+
+    rng = np.random.default_rng(5)
+    lik = rng.dirichlet(np.full(6, 0.3), size=(8, 10))
+    cost = TurnCost(seconds_per_glance=2.0, seconds_per_degree=0.1, step=45.0, n_actions=8)
+    policy = SampledRolloutPolicy(lik, confidence=0.9, cost=cost, horizon=4)
+    policy.last = 3
+    keep = np.array([0, 1, 2, 4, 5, 7, 9])
+    log_post = np.log(rng.dirichlet(np.ones(keep.size)))
+    truths = rng.integers(0, keep.size, 12)
+    firsts = rng.integers(0, 8, 12)
+    uniforms = rng.random((12, 4))
+
+    def alone(truth, first, u):
+        total, action, prev, lp = 0.0, int(first), 3, log_post.copy()
+        for step in range(4):
+            total += cost(prev, action)
+            cum = np.cumsum(lik[action, keep[truth]])
+            obs = min(int(np.searchsorted(cum, u[step] * cum[-1])), cum.size - 1)
+            lp = lp + np.log(lik[action, keep, obs])
+            lp -= logsumexp(lp)
+            if np.exp(lp).max() >= 0.9 or step == 3:
+                return total
+            prev = action
+            post = np.exp(lp)
+            gains = InformationGain(lik[:, keep])(post) / np.array(
+                [cost(prev, a) for a in range(8)]
+            )
+            action = int(np.flatnonzero(gains >= gains.max() - 1e-12)[0])
+        return total
+
+    got = policy._scenario_costs(
+        log_post, keep, policy._gain.restricted(keep), truths, firsts, uniforms
+    )
+    want = [alone(t, f, u) for t, f, u in zip(truths, firsts, uniforms, strict=True)]
+    np.testing.assert_allclose(got, want, atol=1e-12)
+    assert len(set(np.round(want, 6))) > 2  # the scenarios do differ

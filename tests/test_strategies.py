@@ -306,3 +306,23 @@ def test_variance_ties_go_to_the_smallest_turn_forward_when_cyclic():
     policy = VariancePolicy(expected)  # not cyclic: the lowest index
     policy.observe(3, 0)
     assert policy.choose(identifier, np.ones(6, bool), np.random.default_rng(0)) == 1
+
+
+def test_best_first_ranks_round_off_ties_by_index():
+    from hapnb.strategies.ties import best_first
+
+    # 1.0 and 1.0 - 1e-15 are one tie (index order); -inf is left out; 0.7 before 0.5.
+    assert best_first([0.5, 1.0, 1.0 - 1e-15, -np.inf, 0.7]).tolist() == [1, 2, 4, 0]
+    assert best_first([1.0 - 1e-15, 1.0]).tolist() == [0, 1]
+    assert best_first([2.0, 1.0]).tolist() == [0, 1]
+    assert best_first([-np.inf]).tolist() == []
+
+
+def test_information_gain_of_a_perfect_and_a_blind_action():
+    from hapnb.strategies.gains import InformationGain
+
+    # Action 0 tells two equally likely hypotheses apart (1 bit); action 1 sees nothing.
+    lik = np.array([[[1.0, 0.0], [0.0, 1.0]], [[0.5, 0.5], [0.5, 0.5]]])
+    np.testing.assert_allclose(InformationGain(lik)(np.array([0.5, 0.5])), [1.0, 0.0], atol=1e-12)
+    # With the belief on one hypothesis nothing is left to learn.
+    np.testing.assert_allclose(InformationGain(lik)(np.array([1.0, 0.0])), [0.0, 0.0], atol=1e-12)

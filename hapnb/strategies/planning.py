@@ -42,9 +42,9 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
-from scipy.special import logsumexp, xlogy
+from scipy.special import logsumexp
 
-from hapnb.strategies.gains import encode_labels
+from hapnb.strategies.gains import InformationGain, encode_labels
 from hapnb.strategies.policies import EIGPolicy
 from hapnb.strategies.protocols import Identifier, Policy
 from hapnb.strategies.references import (
@@ -54,7 +54,7 @@ from hapnb.strategies.references import (
     optimal_policy,
     state_of,
 )
-from hapnb.strategies.ties import first_best
+from hapnb.strategies.ties import TIE_TOLERANCE, best_first, first_best
 
 __all__ = [
     "ExactPolicy",
@@ -395,8 +395,12 @@ class SampledRolloutPolicy:
         self._seeds = np.random.SeedSequence(self.seed)
         self._rng = np.random.default_rng(self._seeds.spawn(1)[0])
         self._cum = np.cumsum(self.likelihood, axis=2)  # (A, H, O) for sampling outcomes
-        # H(O | h, a) in bits, once: the gain below is then one contraction per call.
-        self._cond_entropy = -xlogy(self.likelihood, self.likelihood).sum(axis=2) / np.log(2)
+        self._gain = InformationGain(self.likelihood)
+        n_a = self.likelihood.shape[0]
+        # Row p + 1: the cost of every action after action p (row 0: the first move).
+        self._cost_table = np.array(
+            [[self._step_cost(p, a) for a in range(n_a)] for p in [None, *range(n_a)]]
+        )
 
     def reset(self) -> None:
         """Forget the last action; a fresh child generator for the next identification."""
@@ -410,49 +414,61 @@ class SampledRolloutPolicy:
     def _step_cost(self, prev: int | None, action: int) -> float:
         return 1.0 if self.cost is None else float(self.cost(prev, action))
 
-    def _done(self, log_post: np.ndarray, keep: np.ndarray) -> bool:
-        mass = np.bincount(self._groups[keep], weights=np.exp(log_post))
-        return mass.max() >= self.confidence
+    def _costs(self, prev: np.ndarray) -> np.ndarray:
+        """Cost of every action after each of ``prev`` (-1: none yet): shape (m, n_actions)."""
+        return self._cost_table[np.asarray(prev) + 1]
 
-    def _gains(
-        self, log_post: np.ndarray, lik: np.ndarray, ent: np.ndarray, prev: int | None
-    ) -> np.ndarray:
-        """I(H; O | a) of :func:`hapnb.strategies.policies.expected_information_gain`, per unit cost.
+    def _gains(self, posts: np.ndarray, gain: InformationGain, prev: np.ndarray) -> np.ndarray:
+        """The base policy's expected information gain per unit cost, one row per belief.
 
-        ``lik`` and ``ent`` are the likelihood and H(O | h, a) of the kept
-        hypotheses: H(O | a) - sum_h pi(h) H(O | h, a), in bits.
+        ``posts`` (m, n_kept) are beliefs over the kept hypotheses and ``gain`` this policy's
+        :class:`hapnb.strategies.gains.InformationGain` restricted to them: the same measure
+        as :class:`hapnb.strategies.policies.EIGPolicy`.
         """
-        post = np.exp(log_post)
-        marginal = np.einsum("h,aho->ao", post, lik)
-        gain = -xlogy(marginal, marginal).sum(axis=1) / np.log(2) - ent @ post
-        if self.cost is not None:
-            gain = gain / np.array([self._step_cost(prev, a) for a in range(gain.size)])
-        return gain
+        out = gain(posts)
+        return out if self.cost is None else out / self._costs(prev)
 
-    def _simulate(
+    def _scenario_costs(
         self,
         log_post: np.ndarray,
         keep: np.ndarray,
-        lik: np.ndarray,
-        ent: np.ndarray,
-        truth: int,
-        first: int,
-        prev: int | None,
+        gain: InformationGain,
+        truths: np.ndarray,
+        firsts: np.ndarray,
         uniforms: np.ndarray,
-    ) -> float:
-        """Cost of one scenario: ``first``, then greedy EIG, until confident or the horizon."""
-        total, action = 0.0, first
+    ) -> np.ndarray:
+        """Cost of each scenario: its first action, then greedy EIG, until confident or the horizon.
+
+        Scenario i draws its hypothesis ``truths[i]`` and the outcome of its step k from
+        ``uniforms[i, k]``; all run side by side, one matrix product per step for their gains.
+        """
+        m = len(firsts)
+        prev = np.full(m, -1 if self.last is None else self.last)
+        action = np.asarray(firsts, dtype=int).copy()
+        total = np.zeros(m)
+        posts = np.tile(log_post, (m, 1))
+        member = np.zeros((keep.size, int(self._groups.max()) + 1))
+        member[np.arange(keep.size), self._groups[keep]] = 1.0
+        active = np.arange(m)
         for step in range(self.horizon):
-            total += self._step_cost(prev, action)
-            cum = self._cum[action, keep[truth]]
-            obs = min(int(np.searchsorted(cum, uniforms[step] * cum[-1])), cum.size - 1)
-            log_post = log_post + self._log_lik[action, keep, obs]
-            log_post = log_post - logsumexp(log_post)
-            if self._done(log_post, keep) or step == self.horizon - 1:
+            total[active] += self._costs(prev[active])[np.arange(active.size), action[active]]
+            cum = self._cum[action[active], keep[truths[active]]]  # (n_active, O)
+            target = uniforms[active, step, None] * cum[:, -1:]
+            obs = np.minimum((cum < target).sum(axis=1), cum.shape[1] - 1)
+            posts[active] += self._log_lik[action[active, None], keep[None, :], obs[:, None]]
+            posts[active] -= logsumexp(posts[active], axis=1, keepdims=True)
+            done = (np.exp(posts[active]) @ member).max(axis=1) >= self.confidence
+            if step == self.horizon - 1:
                 break
-            prev = action
-            gain = self._gains(log_post, lik, ent, prev)
-            action = first_best(gain)
+            active = active[~done]
+            if not active.size:
+                break
+            prev[active] = action[active]
+            scores = self._gains(np.exp(posts[active]), gain, prev[active])
+            # first_best per row: the lowest index within the tolerance of the row's best.
+            action[active] = np.argmax(
+                scores >= scores.max(axis=1, keepdims=True) - TIE_TOLERANCE, axis=1
+            )
         return total
 
     def choose(
@@ -465,21 +481,22 @@ class SampledRolloutPolicy:
         keep = np.flatnonzero(post >= self.prune * post.max())
         log_post = np.log(post[keep])
         log_post -= logsumexp(log_post)
-        lik, ent = self.likelihood[:, keep], self._cond_entropy[:, keep]
-        gain = np.where(available, self._gains(log_post, lik, ent, self.last), -np.inf)
+        kept = self._gain.restricted(keep)
+        prev = np.array([-1 if self.last is None else self.last])
+        gain = np.where(available, self._gains(np.exp(log_post)[None], kept, prev)[0], -np.inf)
         if first_best(gain, floor=0.0) is None:
             return None
-        order = np.argsort(-gain, kind="stable")[: self.n_candidates]
-        order = order[np.isfinite(gain[order])]
+        order = best_first(gain)[: self.n_candidates]
         truths = self._rng.choice(keep.size, size=self.n_samples, p=np.exp(log_post))
         uniforms = self._rng.random((self.n_samples, self.horizon))
-        scores = [
-            np.mean(
-                [
-                    self._simulate(log_post, keep, lik, ent, t, int(a), self.last, u)
-                    for t, u in zip(truths, uniforms, strict=True)
-                ]
-            )
-            for a in order
-        ]
-        return int(order[first_best(-np.asarray(scores))])
+        # Common random numbers: every candidate meets the same scenarios.
+        costs = self._scenario_costs(
+            log_post,
+            keep,
+            kept,
+            np.tile(truths, order.size),
+            np.repeat(order, self.n_samples),
+            np.tile(uniforms, (order.size, 1)),
+        )
+        scores = costs.reshape(order.size, self.n_samples).mean(axis=1)
+        return int(order[first_best(-scores)])

@@ -21,8 +21,8 @@ import numpy as np
 import numpy.typing as npt
 
 from hapnb.strategies.gains import (
+    InformationGain,
     choose_pose_ig,
-    expected_information_gain,
     expected_information_gain_exact,
 )
 from hapnb.strategies.protocols import Identifier, Memoryless, Policy
@@ -83,9 +83,13 @@ class EIGPolicy:
     labels: np.ndarray | None = None
     last: int | None = field(default=None, init=False)
 
+    _gain: InformationGain | None = field(default=None, init=False, repr=False)
+
     def __post_init__(self) -> None:
         if (self.likelihood is None) == (self.labels is None):
             raise ValueError("EIGPolicy needs exactly one of likelihood and labels")
+        if self.likelihood is not None:
+            self._gain = InformationGain(self.likelihood)
 
     @classmethod
     def from_labels(cls, labels: npt.ArrayLike, **kwargs: object) -> EIGPolicy:
@@ -105,7 +109,8 @@ class EIGPolicy:
         if self.labels is not None:
             gain = expected_information_gain_exact(identifier.belief(), self.labels)
         else:
-            gain = expected_information_gain(identifier.belief(), self.likelihood)
+            assert self._gain is not None
+            gain = self._gain(identifier.belief())
         if self.cost is not None:
             gain = gain / np.array([self.cost(self.last, a) for a in range(gain.size)])
         return gain

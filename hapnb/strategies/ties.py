@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["TIE_TOLERANCE", "first_best", "tied_best"]
+__all__ = ["TIE_TOLERANCE", "best_first", "first_best", "tied_best"]
 
 TIE_TOLERANCE = 1e-12
 
@@ -74,3 +74,22 @@ def first_best(
         return int(idx[0])
     rank = np.asarray(order)[idx]
     return int(idx[np.argmin(rank)])
+
+
+def best_first(scores: npt.ArrayLike, *, tol: float = TIE_TOLERANCE) -> np.ndarray:
+    """Indices of the finite scores from best to worst, ties (within ``tol``) in index order.
+
+    Repeated :func:`tied_best` over what is left: the ranking does not depend on the
+    round-off of scores that are equal in exact arithmetic.
+
+    Examples
+    --------
+    >>> best_first([0.5, 1.0, 1.0 - 1e-15, -np.inf, 0.7]).tolist()
+    [1, 2, 4, 0]
+    """
+    s = np.asarray(scores, dtype=float).copy()
+    out = []
+    while (tied := np.flatnonzero(tied_best(s, tol))).size:
+        out.extend(tied.tolist())
+        s[tied] = -np.inf
+    return np.array(out, dtype=int)
