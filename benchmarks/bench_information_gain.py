@@ -4,19 +4,27 @@ Run with ``nox -s benchmark`` (or ``python benchmarks/bench_information_gain.py`
 Both are timed side by side in one run on the same seeded random label table,
 so the ratio is what to read; absolute times depend on the machine's load.
 Then the vectorised choice alone is timed on 10,000 objects x 1,000 poses with
-50 clusters.
+50 clusters. Last, the expected information gain under a learnt likelihood
+(:class:`hapnb.strategies.gains.InformationGain`, what EIG and the sampled rollout
+call at every decision) against the joint written out, on the shapes of both
+studies.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
-from hapnb.reference_eq11 import choose_pose_loop
+from scipy.special import xlogy
 
-from hapnb.strategies.gains import choose_pose_ig
+from hapnb.strategies.gains import InformationGain, choose_pose_ig
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from reference_eq11 import choose_pose_loop  # the tests' literal transcription
 
 
 def best_of(func: Callable[[], object], repeats: int) -> float:
@@ -53,6 +61,26 @@ def main() -> None:
     t_big = best_of(lambda: choose_pose_ig(big), 10)
     print("vectorised pose choice on 10,000 objects x 1,000 poses, 50 clusters:")
     print(f"  best of 10: {t_big:.4f} s (goal: < 0.1 s)")
+
+    print("expected information gain of every action under a learnt likelihood:")
+    for name, shape in (("objects", (16, 23, 160)), ("beams", (36, 324, 200))):
+        lik = rng.dirichlet(np.full(shape[2], 0.1), size=shape[:2])
+        belief = rng.dirichlet(np.ones(shape[1]))
+        gain = InformationGain(lik)
+
+        def joint(lik: np.ndarray = lik, belief: np.ndarray = belief) -> np.ndarray:
+            j = belief[None, :, None] * lik
+            m = j.sum(axis=1)
+            cond = -(xlogy(lik, lik) * belief[None, :, None]).sum(axis=(1, 2))
+            return (-xlogy(m, m).sum(axis=1) - cond) / np.log(2)
+
+        assert np.allclose(joint(), gain(belief), atol=1e-12)
+        t_joint = best_of(joint, 20)
+        t_gain = best_of(lambda gain=gain, belief=belief: gain(belief), 20)
+        print(
+            f"  {name:8s} {shape}: joint {t_joint * 1e3:7.3f} ms, InformationGain "
+            f"{t_gain * 1e3:7.3f} ms (ratio {t_joint / t_gain:.0f}x)"
+        )
 
 
 if __name__ == "__main__":
