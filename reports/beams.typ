@@ -191,7 +191,20 @@ truss member (no sag), made of convex pieces of its section (L, T, + and I split
 Each finger is a chain of three short polyurethane links on stiff flexures driven by one cable, its servo's
 force limited to the torque threshold; the pad rubber spreads each contact force over the FSRs' footprints, and
 an FSR reads nothing below 0.2 N, then a saturating 10-bit count with its own part-to-part gain
-(`hapnb/sim/defaults.py` gives the sources).
+(`hapnb/sim/defaults.py` gives the sources). The finger joints carry an armature (the geared actuator's
+inertia as the joints feel it) of 1e-4 kg m², a *calibration*: with 1e-5, a link resting on a member's corner
+bounced in a limit cycle in 30 of the 324 grasps; 1e-5, 1e-4 and 1e-3 were tried (30, 0 and 2 grasps still
+moving at their end) and 1e-4 is the smallest with none (`hapnb.sim.hands.soft_gripper`).
+
+*A difference from the paper's rig that we could not remove.* The paper set its gripper's distance to the
+member for power grasps, "the maximum number of sensors in contact", and met precision grasps only on some
+larger members. The simulated gripper closes to a precision grasp on the far corners of almost every member:
+on average #str(calc.round(chk.mean_pressed, digits: 1)) of its #chk.n_tactile FSRs read anything. Over a grid
+of 26 gripper settings tried (with the earlier armature; set distance 30 to 50 mm, finger spacing 72 to 100 mm, flexure stiffness 0.02 to
+0.6 N m/rad) that share stayed between 2.5 and 3.4, and the I 50 read the same at 0° and 90° in every one: the
+straight link chain rotating about its first joint always meets a far corner with its tip first. This is the
+likeliest cause of the single-glance accuracy below the paper's and of the two members whose 0° and 90° read
+alike (the remaining expected failures of `tests/test_sim.py`).
 
 #figure(image("figures/sim_beams_gallery.png", width: 100%),
   caption: [Settled simulated grasps of the beam members, top and side views; pads coloured by force, red dots:

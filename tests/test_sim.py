@@ -154,14 +154,6 @@ def test_fingers_settle_by_the_end_of_every_object_grasp(xia):
     assert speeds.max() < SETTLE_SPEED
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not met (issue 9): in 30 of the 324 beam grasps (I75, L50, L75, PLUS75, T75) a "
-    "finger whose link rests on a corner of the rigid beam bounces in a limit cycle (pushed "
-    "out by the contact over ~0.05 s, it loses the contact and the servo snaps it back in one "
-    "step), up to 1.8 rad/s when the time runs out; it is there with MuJoCo's own gear friction "
-    "settings too, and is smaller (18 grasps, 0.28 rad/s) at a 2 ms step",
-)
 def test_fingers_settle_by_the_end_of_every_beam_grasp(beams_diag):
     from hapnb.sim.simulate import SETTLE_SPEED
 
@@ -506,3 +498,20 @@ def test_catalogue_errors_name_file_object_and_field(tmp_path, text, message):
     with pytest.raises(ValueError, match=message) as err:
         load_catalogue(path)
     assert "mine.toml" in str(err.value)
+
+
+def test_physics_checks_count_the_pressed_sensors(beams_diag):
+    from hapnb.sim.checks import physics_checks
+
+    frame, diag = beams_diag
+    tactile = [c for c in sensor_columns_of(frame) if not c.endswith("_angle")]
+    two = frame.iloc[:2].copy()
+    two[tactile] = 0
+    two.loc[two.index[0], tactile[:3]] = 5
+    two.loc[two.index[1], tactile[-1]] = 1
+    out = physics_checks(two, diag.iloc[:2], "beams-table1")
+    assert out["n_tactile"] == 18
+    assert out["mean_pressed"] == 2.0
+    whole = physics_checks(frame, diag, "beams-table1")
+    print(f"beams: {whole['mean_pressed']:.2f} of {whole['n_tactile']} FSRs pressed on average")
+    assert 0 < whole["mean_pressed"] <= 18

@@ -6,6 +6,8 @@ from typing import Any
 
 import pandas as pd
 
+from hapnb.io.schema import sensor_columns_of
+
 from .catalogue import Catalogue, load_catalogue
 
 __all__ = ["RIGID_KPA", "material_response", "physics_checks"]
@@ -38,7 +40,9 @@ def physics_checks(
         interpenetration on rigid and soft material); ``moved_share`` (objects
         that slid over 1 mm or turned over 2 degrees), ``mean_shift_mm``;
         ``standoff_share`` (grasps where the open hand had to stand back to clear
-        the object); ``stops`` (finger stops by kind) and ``stall_share``.
+        the object); ``stops`` (finger stops by kind) and ``stall_share``;
+        ``mean_pressed`` of ``n_tactile`` (tactile sensors reading above zero in a
+        grasp, on average: how much of the hand the object covers).
     """
     cat = load_catalogue(catalogue)
     mats = _material_of_rows(frame, cat)
@@ -49,6 +53,8 @@ def physics_checks(
         diagnostics["object_yaw_deg"].abs() > MOVED_DEG
     )
     counts = stops.value_counts()
+    tactile = [c for c in sensor_columns_of(frame) if not c.endswith("_angle")]
+    pressed = (frame[tactile].to_numpy(dtype=float) > 0).sum(axis=1)
     return {
         "n_grasps": len(frame),
         "deepest_rigid_mm": float(pen[rigid].max()) if rigid.any() else 0.0,
@@ -58,6 +64,8 @@ def physics_checks(
         "standoff_share": float((diagnostics["standoff_mm"] > 0).mean()),
         "stops": {k: int(counts.get(k, 0)) for k in ("torque", "joint_limit", "stall")},
         "stall_share": float(counts.get("stall", 0) / len(stops)),
+        "mean_pressed": float(pressed.mean()),
+        "n_tactile": len(tactile),
     }
 
 

@@ -120,6 +120,9 @@ class Hand:
     spread : float
         How far the pad rubber spreads a point load along the link (standard
         deviation of a Gaussian), mm: a contact between two pads is read by both.
+    armature : float
+        Inertia added to every finger joint, kg m^2: the drive's rotor and gearing as
+        the joint feels them (MuJoCo's ``armature``).
     """
 
     name: str
@@ -140,6 +143,7 @@ class Hand:
     sensor_kind: str
     encoders: bool
     spread: float = 3.0
+    armature: float = 1e-5
 
     @property
     def sensor_columns(self) -> list[str]:
@@ -230,7 +234,16 @@ def soft_gripper() -> Hand:
     Each finger is a chain of three short polyurethane links (two for the
     proximal phalanx, three FSRs each, and one distal), joined by stiff
     flexures, driven by one cable. It approaches the fixed beam perpendicularly
-    at each AoA and closes to a power grasp.
+    at each AoA and closes.
+
+    Its joints carry an armature of 1e-4 kg m^2 (five times a link's own inertia about
+    its joint, 6e-6; the cable is pulled by a geared linear actuator). This is a
+    calibration, made after results were seen: with the 1e-5 of the ReFlex a link resting
+    on a beam corner bounced in a limit cycle (pushed out by the contact, it lost it and
+    the servo snapped it back within a step), in 30 of the 324 grasps and at up to
+    1.8 rad/s when the hold ran out. 1e-5, 1e-4 and 1e-3 were tried: 30, 0 and 2 grasps
+    still moving faster than :data:`hapnb.sim.simulate.SETTLE_SPEED` at their end; 1e-4
+    is the smallest with none.
     """
     p1 = Link(30.0, (6.0, 15.0, 24.0), 0.0, (-20.0, 90.0), "proximal")
     p2 = Link(30.0, (6.0, 15.0, 24.0), 0.6, (-5.0, 60.0), "proximal")
@@ -257,6 +270,7 @@ def soft_gripper() -> Hand:
         sensor_kind="fsr",
         encoders=False,
         spread=4.0,
+        armature=1e-4,
     )
 
 

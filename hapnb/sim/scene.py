@@ -274,7 +274,7 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
                 limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                 stiffness=link.stiffness,
                 damping=hand.damping,
-                armature=1e-5,
+                armature=hand.armature,
             )
             length = link.length * _MM
             half_t = hand.thickness / 2 * _MM
