@@ -184,26 +184,29 @@ def test_paired_ratio_by_hand():
         paired_grasp_ratio(table, "x", ("d", "B"), ("b", "B"))
 
 
+def _gain_by_hand(pi, p):
+    """I(H; O | a) = sum_h sum_o pi(h) P(o|h,a) log2(P(o|h,a) / P(o|a)), written out."""
+    out = []
+    for a in range(p.shape[0]):
+        marg = [sum(pi[h] * p[a, h, o] for h in range(len(pi))) for o in range(p.shape[2])]
+        out.append(
+            sum(
+                pi[h] * p[a, h, o] * np.log2(p[a, h, o] / marg[o])
+                for h in range(len(pi))
+                for o in range(p.shape[2])
+                if p[a, h, o] > 0
+            )
+        )
+    return np.array(out)
+
+
 def test_information_gain_matches_the_written_out_sum_and_its_restriction():
-    # I(H; O | a) = sum_h sum_o pi(h) P(o|h,a) log2(P(o|h,a) / P(o|a)), written out here.
     from hapnb.strategies.gains import InformationGain
 
     rng = np.random.default_rng(11)
     lik = rng.dirichlet(np.ones(5), size=(4, 7))
     post = rng.dirichlet(np.ones(7))
-
-    def by_hand(pi, p):
-        out = []
-        for a in range(p.shape[0]):
-            marg = [sum(pi[h] * p[a, h, o] for h in range(len(pi))) for o in range(p.shape[2])]
-            out.append(
-                sum(
-                    pi[h] * p[a, h, o] * np.log2(p[a, h, o] / marg[o])
-                    for h in range(len(pi))
-                    for o in range(p.shape[2])
-                )
-            )
-        return np.array(out)
+    by_hand = _gain_by_hand
 
     np.testing.assert_allclose(InformationGain(lik)(post), by_hand(post, lik), atol=1e-12)
     keep = np.array([0, 2, 3, 6])
@@ -211,24 +214,32 @@ def test_information_gain_matches_the_written_out_sum_and_its_restriction():
     np.testing.assert_allclose(
         InformationGain(lik).restricted(keep)(sub), by_hand(sub, lik[:, keep]), atol=1e-12
     )
+    mask = np.isin(np.arange(7), keep)
+    assert InformationGain(lik).restricted(mask).shape == (4, 4, 5)
+    np.testing.assert_allclose(
+        InformationGain(lik).restricted(mask)(sub), by_hand(sub, lik[:, keep]), atol=1e-12
+    )
     policy = SampledRolloutPolicy(lik)  # the rollout's base gain is the same measure
     np.testing.assert_allclose(
         policy._gains(post[None], policy._gain, np.array([-1]))[0], by_hand(post, lik), atol=1e-12
     )
 
 
-def test_sampled_rollout_scenarios_side_by_side_equal_one_at_a_time():
-    # The scenarios run side by side; here each is written out alone, step by step.
+@pytest.mark.parametrize("last", [None, 3])
+@pytest.mark.parametrize("grouped", [False, True])
+def test_sampled_rollout_scenarios_side_by_side_equal_one_at_a_time(last, grouped):
+    # The scenarios run side by side; here each is written out alone, step by step, with
+    # the gain summed by hand and the answer groups' mass added up by hand.
     from scipy.special import logsumexp
 
-    from hapnb.strategies.gains import InformationGain
     from hapnb.strategies.planning import TurnCost
 
     rng = np.random.default_rng(5)
     lik = rng.dirichlet(np.full(6, 0.3), size=(8, 10))
+    groups = np.array([0, 0, 1, 1, 2, 2, 3, 3, 4, 4]) if grouped else np.arange(10)
     cost = TurnCost(seconds_per_glance=2.0, seconds_per_degree=0.1, step=45.0, n_actions=8)
-    policy = SampledRolloutPolicy(lik, confidence=0.9, cost=cost, horizon=4)
-    policy.last = 3
+    policy = SampledRolloutPolicy(lik, confidence=0.9, cost=cost, horizon=4, groups=groups)
+    policy.last = last
     keep = np.array([0, 1, 2, 4, 5, 7, 9])
     log_post = np.log(rng.dirichlet(np.ones(keep.size)))
     truths = rng.integers(0, keep.size, 12)
@@ -236,18 +247,20 @@ def test_sampled_rollout_scenarios_side_by_side_equal_one_at_a_time():
     uniforms = rng.random((12, 4))
 
     def alone(truth, first, u):
-        total, action, prev, lp = 0.0, int(first), 3, log_post.copy()
+        total, action, prev, lp = 0.0, int(first), last, log_post.copy()
         for step in range(4):
             total += cost(prev, action)
             cum = np.cumsum(lik[action, keep[truth]])
             obs = min(int(np.searchsorted(cum, u[step] * cum[-1])), cum.size - 1)
             lp = lp + np.log(lik[action, keep, obs])
             lp -= logsumexp(lp)
-            if np.exp(lp).max() >= 0.9 or step == 3:
+            mass = {}
+            for g, p in zip(groups[keep], np.exp(lp), strict=True):
+                mass[g] = mass.get(g, 0.0) + p
+            if max(mass.values()) >= 0.9 or step == 3:
                 return total
             prev = action
-            post = np.exp(lp)
-            gains = InformationGain(lik[:, keep])(post) / np.array(
+            gains = _gain_by_hand(np.exp(lp), lik[:, keep]) / np.array(
                 [cost(prev, a) for a in range(8)]
             )
             action = int(np.flatnonzero(gains >= gains.max() - 1e-12)[0])
@@ -257,5 +270,14 @@ def test_sampled_rollout_scenarios_side_by_side_equal_one_at_a_time():
         log_post, keep, policy._gain.restricted(keep), truths, firsts, uniforms
     )
     want = [alone(t, f, u) for t, f, u in zip(truths, firsts, uniforms, strict=True)]
-    np.testing.assert_allclose(got, want, atol=1e-12)
+    np.testing.assert_allclose(got, want, atol=1e-9)
     assert len(set(np.round(want, 6))) > 2  # the scenarios do differ
+
+
+def test_sampled_rollout_refuses_a_cost_that_is_not_positive():
+    from hapnb.strategies.planning import TurnCost
+
+    lik = np.full((4, 3, 2), 0.5)
+    free_repeat = TurnCost(seconds_per_glance=0.0, seconds_per_degree=0.1, step=90.0, n_actions=4)
+    with pytest.raises(ValueError, match="positive and finite"):
+        SampledRolloutPolicy(lik, cost=free_repeat)

@@ -54,7 +54,9 @@ _I_CORNERS = pytest.mark.xfail(
     "of the 75 x 75 envelope, flange ends at any angle and 90 degrees later alike, so the "
     "I 75 reads the same at both (the beam paper's 'insufficient contact'); so does the I 50 "
     "once its grasps settle (it differed at 30 and 60 degrees, by 2.5-2.7 % of its scale, "
-    "only while its fingers were still moving when the fixed hold ended)",
+    "only while its fingers were still moving when the fixed hold ended). The gripper makes a "
+    "precision grasp on almost every member (about 3 of 18 FSRs pressed); over 26 gripper "
+    "settings tried none gave a power grasp (reports/beams.typ, 'The simulated gripper')",
 )
 # The two balls are compared in the configuration each grasp ends in. With a gear friction
 # that creeps (MuJoCo's default friction-constraint settings) the two fingers opposing the
@@ -515,3 +517,42 @@ def test_physics_checks_count_the_pressed_sensors(beams_diag):
     whole = physics_checks(frame, diag, "beams-table1")
     print(f"beams: {whole['mean_pressed']:.2f} of {whole['n_tactile']} FSRs pressed on average")
     assert 0 < whole["mean_pressed"] <= 18
+
+
+def test_settle_window_is_the_trailing_mean_across_chunks():
+    # The object's speed at a step is its velocity's mean over the hold that ends there
+    # (zeros before the first step), however the steps are cut into chunks.
+    import mujoco
+
+    from hapnb.sim.hands import get_hand
+    from hapnb.sim.scene import build_scene
+    from hapnb.sim.simulate import SETTLE_HOLD, SETTLE_OBJECT_SPEED, _settled_steps
+
+    scene = build_scene(load_catalogue("xia2021-objects"), 6, get_hand("reflex-takktile"))
+    model = scene.model
+    hold = round(SETTLE_HOLD / model.opt.timestep)
+    n_state = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
+    steps = 3 * hold + 5
+    states = np.zeros((1, steps, n_state))
+    vx = 0.02 * np.sin(2 * np.pi * np.arange(steps) / hold)  # a rocking of period `hold`
+    vx[2 * hold :] += 0.0015  # then a drift above the threshold
+    states[0, :, 1 + model.nq] = vx
+    ctrl = np.full((steps, len(scene.hand.fingers)), 10.0)  # servos saturated throughout
+    ramp = np.ones(steps, dtype=bool)
+    got, earlier = [], np.zeros((1, hold - 1, model.nv))
+    for start in range(0, steps, 7):  # chunks shorter than the hold
+        part, earlier = _settled_steps(
+            scene,
+            states[:, start : start + 7],
+            ctrl[start : start + 7],
+            ramp[start : start + 7],
+            earlier,
+        )
+        got.append(part[0])
+    got = np.concatenate(got)
+    padded = np.concatenate([np.zeros(hold - 1), vx])
+    mean = np.array([padded[j : j + hold].mean() for j in range(steps)])
+    np.testing.assert_array_equal(got, np.abs(mean) < SETTLE_OBJECT_SPEED)
+    assert got[hold : 2 * hold].all()  # the full-period rocking averages out
+    assert not (np.abs(vx[hold : 2 * hold]) < SETTLE_OBJECT_SPEED).all()  # its speed does not
+    assert not got[3 * hold :].any()  # the drift is not still

@@ -326,3 +326,11 @@ def test_information_gain_of_a_perfect_and_a_blind_action():
     np.testing.assert_allclose(InformationGain(lik)(np.array([0.5, 0.5])), [1.0, 0.0], atol=1e-12)
     # With the belief on one hypothesis nothing is left to learn.
     np.testing.assert_allclose(InformationGain(lik)(np.array([1.0, 0.0])), [0.0, 0.0], atol=1e-12)
+
+
+def test_first_best_rows_is_first_best_row_by_row():
+    from hapnb.strategies.ties import first_best_rows
+
+    rows = [[0.5, 1.0, 1.0 - 1e-15], [np.inf, 0.2, 0.3], [-np.inf, np.nan, -np.inf], [3.0, 3.0]]
+    # inf (a zero cost) and NaN are excluded as first_best excludes them; none left: -1
+    assert first_best_rows([r + [-np.inf] * (3 - len(r)) for r in rows]).tolist() == [1, 2, -1, 0]

@@ -120,7 +120,7 @@ class Hand:
     spread : float
         How far the pad rubber spreads a point load along the link (standard
         deviation of a Gaussian), mm: a contact between two pads is read by both.
-    armature : float
+    armature : float, default=1e-5
         Inertia added to every finger joint, kg m^2: the drive's rotor and gearing as
         the joint feels them (MuJoCo's ``armature``).
     """
@@ -236,8 +236,9 @@ def soft_gripper() -> Hand:
     flexures, driven by one cable. It approaches the fixed beam perpendicularly
     at each AoA and closes.
 
-    Its joints carry an armature of 1e-4 kg m^2 (five times a link's own inertia about
-    its joint, 6e-6; the cable is pulled by a geared linear actuator). This is a
+    Its joints carry an armature of 1e-4 kg m^2 (about 15 times the inertia of the
+    outermost link about its joint, 7e-6 in the built model; the cable is pulled by a
+    geared linear actuator). This is a
     calibration, made after results were seen: with the 1e-5 of the ReFlex a link resting
     on a beam corner bounced in a limit cycle (pushed out by the contact, it lost it and
     the servo snapped it back within a step), in 30 of the 324 grasps and at up to

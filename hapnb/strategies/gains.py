@@ -369,11 +369,14 @@ class InformationGain:
         self._conditional = -xlogy(lik, lik).sum(axis=2)  # (A, H), nats
 
     def restricted(self, keep: np.ndarray) -> InformationGain:
-        """The same measure over the hypotheses ``keep`` only (their beliefs then sum to 1)."""
+        """The same measure over the hypotheses ``keep`` (indices or a mask) only.
+
+        The beliefs given to the result are over those hypotheses, in that order.
+        """
         out = object.__new__(InformationGain)
-        out.shape = (self.shape[0], len(keep), self.shape[2])
-        out._rows = self._rows[keep]
-        out._conditional = self._conditional[:, keep]
+        out._rows = self._rows[np.asarray(keep)]
+        out._conditional = self._conditional[:, np.asarray(keep)]
+        out.shape = (self.shape[0], out._rows.shape[0], self.shape[2])
         return out
 
     def __call__(self, belief: np.ndarray) -> np.ndarray:

@@ -54,7 +54,7 @@ from hapnb.strategies.references import (
     optimal_policy,
     state_of,
 )
-from hapnb.strategies.ties import TIE_TOLERANCE, best_first, first_best
+from hapnb.strategies.ties import best_first, first_best, first_best_rows
 
 __all__ = [
     "ExactPolicy",
@@ -401,6 +401,8 @@ class SampledRolloutPolicy:
         self._cost_table = np.array(
             [[self._step_cost(p, a) for a in range(n_a)] for p in [None, *range(n_a)]]
         )
+        if not (np.isfinite(self._cost_table).all() and (self._cost_table > 0).all()):
+            raise ValueError("every action's cost must be positive and finite")
 
     def reset(self) -> None:
         """Forget the last action; a fresh child generator for the next identification."""
@@ -465,10 +467,7 @@ class SampledRolloutPolicy:
                 break
             prev[active] = action[active]
             scores = self._gains(np.exp(posts[active]), gain, prev[active])
-            # first_best per row: the lowest index within the tolerance of the row's best.
-            action[active] = np.argmax(
-                scores >= scores.max(axis=1, keepdims=True) - TIE_TOLERANCE, axis=1
-            )
+            action[active] = first_best_rows(scores)
         return total
 
     def choose(

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import numpy.typing as npt
 
-__all__ = ["TIE_TOLERANCE", "best_first", "first_best", "tied_best"]
+__all__ = ["TIE_TOLERANCE", "best_first", "first_best", "first_best_rows", "tied_best"]
 
 TIE_TOLERANCE = 1e-12
 
@@ -93,3 +93,21 @@ def best_first(scores: npt.ArrayLike, *, tol: float = TIE_TOLERANCE) -> np.ndarr
         out.extend(tied.tolist())
         s[tied] = -np.inf
     return np.array(out, dtype=int)
+
+
+def first_best_rows(scores: npt.ArrayLike, *, tol: float = TIE_TOLERANCE) -> np.ndarray:
+    """:func:`first_best` of every row of a 2-D array at once (no ``order``, no ``floor``).
+
+    Non-finite scores (``inf`` from a zero cost as much as ``-inf`` or NaN) are excluded,
+    as :func:`tied_best` excludes them; a row with no finite score gets -1.
+
+    Examples
+    --------
+    >>> first_best_rows([[0.5, 1.0, 1.0 - 1e-15], [np.inf, 0.2, 0.3], [-np.inf, np.nan, -np.inf]])
+    array([ 1,  2, -1])
+    """
+    s = np.asarray(scores, dtype=float)
+    s = np.where(np.isfinite(s), s, -np.inf)
+    best = s.max(axis=1, keepdims=True)
+    tied = np.isfinite(s) & (s >= best - tol)
+    return np.where(tied.any(axis=1), np.argmax(tied, axis=1), -1)
