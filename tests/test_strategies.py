@@ -334,3 +334,12 @@ def test_first_best_rows_is_first_best_row_by_row():
     rows = [[0.5, 1.0, 1.0 - 1e-15], [np.inf, 0.2, 0.3], [-np.inf, np.nan, -np.inf], [3.0, 3.0]]
     # inf (a zero cost) and NaN are excluded as first_best excludes them; none left: -1
     assert first_best_rows([r + [-np.inf] * (3 - len(r)) for r in rows]).tolist() == [1, 2, -1, 0]
+
+
+def test_cost_table_holds_every_move_after_every_action():
+    from hapnb.strategies.policies import cost_table
+
+    table = cost_table(lambda prev, a: 1.0 + a + (0 if prev is None else 10 * prev), 3)
+    # row 0: the first move; row p + 1: after action p
+    assert table.tolist() == [[1, 2, 3], [1, 2, 3], [11, 12, 13], [21, 22, 23]]
+    assert cost_table(None, 2).tolist() == [[1, 1], [1, 1], [1, 1]]

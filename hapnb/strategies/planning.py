@@ -45,7 +45,7 @@ import numpy.typing as npt
 from scipy.special import logsumexp
 
 from hapnb.strategies.gains import InformationGain, encode_labels
-from hapnb.strategies.policies import EIGPolicy
+from hapnb.strategies.policies import EIGPolicy, cost_table
 from hapnb.strategies.protocols import Identifier, Policy
 from hapnb.strategies.references import (
     OptimalPolicy,
@@ -396,11 +396,7 @@ class SampledRolloutPolicy:
         self._rng = np.random.default_rng(self._seeds.spawn(1)[0])
         self._cum = np.cumsum(self.likelihood, axis=2)  # (A, H, O) for sampling outcomes
         self._gain = InformationGain(self.likelihood)
-        n_a = self.likelihood.shape[0]
-        # Row p + 1: the cost of every action after action p (row 0: the first move).
-        self._cost_table = np.array(
-            [[self._step_cost(p, a) for a in range(n_a)] for p in [None, *range(n_a)]]
-        )
+        self._cost_table = cost_table(self.cost, self.likelihood.shape[0])
         if not (np.isfinite(self._cost_table).all() and (self._cost_table > 0).all()):
             raise ValueError("every action's cost must be positive and finite")
 
@@ -412,9 +408,6 @@ class SampledRolloutPolicy:
     def observe(self, action: int, observation: int) -> None:  # noqa: ARG002
         """Remember the action, which the cost of the next move starts from."""
         self.last = action
-
-    def _step_cost(self, prev: int | None, action: int) -> float:
-        return 1.0 if self.cost is None else float(self.cost(prev, action))
 
     def _costs(self, prev: np.ndarray) -> np.ndarray:
         """Cost of every action after each of ``prev`` (-1: none yet): shape (m, n_actions)."""

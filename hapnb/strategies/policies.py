@@ -28,7 +28,20 @@ from hapnb.strategies.gains import (
 from hapnb.strategies.protocols import Identifier, Memoryless, Policy
 from hapnb.strategies.ties import first_best
 
-__all__ = ["EIGPolicy", "IGPolicy", "RandomPolicy", "StartAt", "VariancePolicy"]
+__all__ = ["EIGPolicy", "IGPolicy", "RandomPolicy", "StartAt", "VariancePolicy", "cost_table"]
+
+
+def cost_table(cost: Callable[[int | None, int], float] | None, n_actions: int) -> np.ndarray:
+    """Every ``cost(previous, action)`` at once: shape (n_actions + 1, n_actions).
+
+    Row ``p + 1`` holds the cost of each action after action ``p``; row 0 the first
+    move's (``previous=None``). All ones without a cost model (one per grasp).
+    """
+    if cost is None:
+        return np.ones((n_actions + 1, n_actions))
+    return np.array(
+        [[float(cost(p, a)) for a in range(n_actions)] for p in [None, *range(n_actions)]]
+    )
 
 
 @dataclass
@@ -70,6 +83,7 @@ class EIGPolicy:
         The measurement model the expectation is taken under.
     cost : callable, optional
         ``cost(previous_action, action) -> float > 0``; the gain is divided by it.
+        It is evaluated once for every pair when the policy is made (:func:`cost_table`).
     labels : ndarray of shape (n_hypotheses, n_actions), optional
         Exact measurements on a label table instead of ``likelihood``
         (:meth:`from_labels`).
@@ -84,12 +98,18 @@ class EIGPolicy:
     last: int | None = field(default=None, init=False)
 
     _gain: InformationGain | None = field(default=None, init=False, repr=False)
+    _costs: np.ndarray | None = field(default=None, init=False, repr=False)
 
     def __post_init__(self) -> None:
         if (self.likelihood is None) == (self.labels is None):
             raise ValueError("EIGPolicy needs exactly one of likelihood and labels")
         if self.likelihood is not None:
             self._gain = InformationGain(self.likelihood)
+        if self.cost is not None:
+            n_actions = (
+                self.likelihood.shape[0] if self.likelihood is not None else self.labels.shape[1]
+            )
+            self._costs = cost_table(self.cost, n_actions)
 
     @classmethod
     def from_labels(cls, labels: npt.ArrayLike, **kwargs: object) -> EIGPolicy:
@@ -111,8 +131,8 @@ class EIGPolicy:
         else:
             assert self._gain is not None
             gain = self._gain(identifier.belief())
-        if self.cost is not None:
-            gain = gain / np.array([self.cost(self.last, a) for a in range(gain.size)])
+        if self._costs is not None:
+            gain = gain / self._costs[0 if self.last is None else self.last + 1]
         return gain
 
     def choose(
