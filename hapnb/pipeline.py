@@ -2,7 +2,8 @@
 
 ``python -m hapnb.pipeline`` (what ``nox -s reproduce`` calls) executes every
 notebook in :data:`NOTEBOOKS` with its parameters, writing the executed copy
-to ``reports/executed/``; each notebook writes its numbers to
+to ``reports/executed/``, two at a time by default (``--jobs``): a notebook starts once
+the notebooks that make its inputs have finished, the longest first; each notebook writes its numbers to
 ``reports/results/`` and its figures to ``reports/figures/``. Then every
 Typst source in :data:`REPORTS` is compiled to a PDF beside it. A failing
 notebook stops the run with the failing cell's error.
@@ -30,12 +31,14 @@ import argparse
 import ast
 import difflib
 import json
+import multiprocessing
 import sys
 import time
 from collections.abc import Iterable, Mapping
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 from hapnb.paths import ProjectPaths
 
@@ -80,6 +83,10 @@ class NotebookRun:
         input's path through that parameter (if it declares it). A value given
         on the command line (``-p``) replaces the input, which is then not
         required.
+    minutes : float
+        About how long the full run takes with the simulation cache (measured on
+        2 cores). Used only to start the longest of the ready notebooks first when
+        several run at once; no result depends on it.
     """
 
     name: str
@@ -88,6 +95,7 @@ class NotebookRun:
     inputs: tuple[str, ...] = ()
     outputs: tuple[str, ...] = ()
     input_parameters: Mapping[str, str] = field(default_factory=dict)
+    minutes: float = 0.2
 
 
 class MissingFileError(FileNotFoundError):
@@ -122,6 +130,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/sim_physics_checks.json",
             "results/sim_material_response.csv",
         ),
+        minutes=0.25,
     ),
     NotebookRun(
         "05-scenario2-uncertainty.ipynb",
@@ -135,6 +144,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/figure8_grasps.csv",
             "results/scenario2_summary.json",
         ),
+        minutes=0.4,
     ),
     NotebookRun(
         "06-your-own-data.ipynb",
@@ -160,6 +170,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/beams_table2_summary.json",
             "results/beams_case_studies.json",
         ),
+        minutes=0.35,
     ),
     NotebookRun(
         "08-comparison-objects.ipynb",
@@ -183,6 +194,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/planning_vs_eig_objects.json",
             "results/comparison_objects_summary.json",
         ),
+        minutes=3.3,
     ),
     NotebookRun(
         "09-comparison-beams.ipynb",
@@ -202,6 +214,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/comparison_beams.csv",
             "results/planning_vs_eig_beams.json",
         ),
+        minutes=1.3,
     ),
 )
 
@@ -351,6 +364,42 @@ def _mark(results_dir: Path, name: str, status: str | None) -> None:
         path.unlink(missing_ok=True)
 
 
+def _execute(source: str, target: str, parameters: dict, cwd: str, progress: bool) -> None:
+    """Run one notebook with papermill (in this process or in a pool's worker)."""
+    import papermill as pm
+
+    pm.execute_notebook(
+        source, target, parameters=parameters, cwd=cwd, kernel_name="python3", progress_bar=progress
+    )
+
+
+class _InlineExecutor:
+    """An executor that runs each task when it is submitted (for one job at a time)."""
+
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+    def submit(self, fn: Any, *args: Any) -> Future:
+        future: Future = Future()
+        try:
+            future.set_result(fn(*args))
+        except BaseException as err:  # noqa: BLE001 - handed to the caller in the future
+            future.set_exception(err)
+        return future
+
+
+def _critical_minutes(runs: list[NotebookRun], after: Mapping[str, set[str]]) -> dict[str, float]:
+    """Each run's minutes plus the longest chain of runs waiting on it (its start priority)."""
+    longest: dict[str, float] = {}
+    for run in reversed(runs):  # waiting runs come later in pipeline order
+        waiting = [longest[r.name] for r in runs if run.name in after[r.name]]
+        longest[run.name] = run.minutes + max(waiting, default=0.0)
+    return longest
+
+
 def run_notebooks(
     paths: ProjectPaths,
     *,
@@ -362,6 +411,7 @@ def run_notebooks(
     only: Iterable[str] | None = None,
     progress: bool = True,
     parameters: Mapping[str, str] | None = None,
+    jobs: int = 1,
 ) -> list[Path]:
     """Execute the notebooks with papermill.
 
@@ -384,6 +434,15 @@ def run_notebooks(
         Command-line parameter values (text), applied to every selected
         notebook that declares them and converted by :func:`convert_parameter`.
         Every parameter is checked before any notebook runs.
+    jobs : int, default=1
+        Notebooks run at once, each in its own worker process. A notebook starts
+        once the selected notebooks that make its inputs have finished; of those
+        ready, the one with the longest chain of :attr:`NotebookRun.minutes`
+        (itself and the notebooks waiting on it) starts first. Every notebook is
+        seeded, so the results do not depend on ``jobs``. With more than one job
+        papermill's progress bars are off and each notebook's start and end are
+        printed instead. After a failure no further notebook starts; those
+        running finish.
 
     Returns
     -------
@@ -461,45 +520,90 @@ def run_notebooks(
     results_dir.mkdir(parents=True, exist_ok=True)
     for run, _, _, _ in plans:
         _mark(results_dir, run.name, "not run yet")
-    executed = []
-    for run, source, values, needed in plans:
-        target = output_dir / run.name
-        for declared_input in needed:
-            path = declared_path(declared_input, **where)
-            if not path.exists():
-                err = _missing_input(run, declared_input, path)
-                _mark(results_dir, run.name, f"failed: {err}")
-                raise err
-        print(f"[hapnb] running {run.name} -> {target}", flush=True)
-        _mark(results_dir, run.name, "running")
-        started = time.time()
-        try:
-            pm.execute_notebook(
-                str(source),
-                str(target),
-                parameters=values,
-                cwd=str(paths.notebooks),
-                kernel_name="python3",
-                progress_bar=progress,
-            )
-        except BaseException as err:
-            _mark(results_dir, run.name, f"failed: {type(err).__name__}: {str(err)[:300]}")
-            raise
-        stale = [
-            path
-            for path in (declared_path(out, **where) for out in run.outputs)
-            if not path.is_file() or path.stat().st_mtime < started - 1
-        ]
-        if stale:
-            err = MissingFileError(
-                f"{run.name} ran but did not write its declared output(s) "
-                f"{[str(p) for p in stale]} (missing, or older than this run)"
-            )
-            _mark(results_dir, run.name, f"failed: {err}")
-            raise err
-        _mark(results_dir, run.name, None)
-        executed.append(target)
-    return executed
+    # A notebook waits for the selected notebooks that make its inputs.
+    after = {
+        run.name: {
+            maker.name
+            for maker, _, _, _ in plans[:k]
+            if any(declared_input in maker.outputs for declared_input in needed)
+        }
+        for k, (run, _, _, needed) in enumerate(plans)
+    }
+    priority = _critical_minutes([run for run, _, _, _ in plans], after)
+    pending = list(plans)
+    running: dict[Future, tuple[Any, float]] = {}
+    done: dict[str, Path] = {}
+    failure: BaseException | None = None
+    workers = max(1, min(jobs, len(plans)))
+    pool = (
+        ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn"))
+        if workers > 1
+        else _InlineExecutor()
+    )
+    with pool:
+        while pending or running:
+            while failure is None and pending and len(running) < workers:
+                ready = [plan for plan in pending if after[plan[0].name] <= set(done)]
+                if not ready:
+                    break
+                # One at a time: pipeline order. Several: the longest chain first (first of
+                # equals).
+                plan = (
+                    max(ready, key=lambda plan: priority[plan[0].name]) if workers > 1 else ready[0]
+                )
+                pending.remove(plan)
+                run, source, values, needed = plan
+                for declared_input in needed:
+                    path = declared_path(declared_input, **where)
+                    if not path.exists():
+                        failure = _missing_input(run, declared_input, path)
+                        _mark(results_dir, run.name, f"failed: {failure}")
+                        break
+                if failure is not None:
+                    break
+                target = output_dir / run.name
+                print(f"[hapnb] running {run.name} -> {target}", flush=True)
+                _mark(results_dir, run.name, "running")
+                started = time.time()
+                future = pool.submit(
+                    _execute,
+                    str(source),
+                    str(target),
+                    dict(values),
+                    str(paths.notebooks),
+                    progress and workers == 1,
+                )
+                running[future] = (plan, started)
+            if not running:
+                break
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in finished:
+                (run, _, _, _), started = running.pop(future)
+                try:
+                    future.result()
+                except BaseException as err:  # noqa: BLE001 - raised once the others finish
+                    _mark(results_dir, run.name, f"failed: {type(err).__name__}: {str(err)[:300]}")
+                    failure = failure or err
+                    continue
+                stale = [
+                    path
+                    for path in (declared_path(out, **where) for out in run.outputs)
+                    if not path.is_file() or path.stat().st_mtime < started - 1
+                ]
+                if stale:
+                    err = MissingFileError(
+                        f"{run.name} ran but did not write its declared output(s) "
+                        f"{[str(p) for p in stale]} (missing, or older than this run)"
+                    )
+                    _mark(results_dir, run.name, f"failed: {err}")
+                    failure = failure or err
+                    continue
+                _mark(results_dir, run.name, None)
+                done[run.name] = output_dir / run.name
+                print(f"[hapnb] finished {run.name} in {time.time() - started:.0f} s", flush=True)
+    if failure is not None:
+        raise failure
+    return [done[run.name] for run, _, _, _ in plans]
 
 
 def build_reports(paths: ProjectPaths, names: Iterable[str] = REPORTS) -> list[Path]:
@@ -566,6 +670,12 @@ def main(argv: list[str] | None = None) -> int:
         default=[],
         help="set a notebook parameter (checked against the notebook's parameters cell)",
     )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=2,
+        help="notebooks run at once (default 2; results do not depend on it)",
+    )
     parser.add_argument("--no-report", action="store_true", help="skip the PDF step")
     parser.add_argument("--report-only", action="store_true", help="only build the PDFs")
     args = parser.parse_args(argv)
@@ -573,6 +683,8 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--report-only runs no notebook: --only, -p and --smoke do not apply")
     if args.report_only and args.no_report:
         parser.error("--report-only and --no-report together do nothing")
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1; got {args.jobs}")
     names = [name for name, _ in args.parameter]
     twice = sorted({n for n in names if names.count(n) > 1})
     if twice:
@@ -587,7 +699,13 @@ def main(argv: list[str] | None = None) -> int:
         import papermill as pm
 
         try:
-            run_notebooks(paths, smoke=args.smoke, only=args.only, parameters=dict(args.parameter))
+            run_notebooks(
+                paths,
+                smoke=args.smoke,
+                only=args.only,
+                parameters=dict(args.parameter),
+                jobs=args.jobs,
+            )
         except ValueError as err:
             parser.error(str(err))
         except MissingFileError as err:

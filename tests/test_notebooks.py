@@ -23,6 +23,7 @@ def smoke_run(paths, tmp_path_factory):
         figures_dir=out / "figures",
         smoke=True,
         progress=False,
+        jobs=2,  # two worker processes: 06 waits for 05's dataset, 09 for 07's scale
     )
     return out
 

@@ -97,6 +97,8 @@ def test_a_failed_run_stops_report_only_from_using_stale_results(tmp_path, monke
         "02-table2-information-gain.ipynb",
         "03-figure6-grasps.ipynb",
         "--no-report",
+        "--jobs",
+        "1",  # in this process, where papermill is stubbed
     ]
     assert pipeline.main(argv) == 1
     state = json.loads((root / "reports" / "results" / pipeline.INCOMPLETE_FILE).read_text())
@@ -108,7 +110,9 @@ def test_a_failed_run_stops_report_only_from_using_stale_results(tmp_path, monke
     # Rerunning the failed notebook clears the mark.
     _stub_papermill(monkeypatch)
     assert (
-        pipeline.main(["--root", str(root), "--only", "03-figure6-grasps.ipynb", "--no-report"])
+        pipeline.main(
+            ["--root", str(root), "--only", "03-figure6-grasps.ipynb", "--no-report", "--jobs", "1"]
+        )
         == 0
     )
     assert not (root / "reports" / "results" / pipeline.INCOMPLETE_FILE).exists()
@@ -146,3 +150,43 @@ def test_result_files_are_readable_by_others(tmp_path):
     for path in paths_written:
         assert path.stat().st_mode & 0o777 == 0o644, path.name
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []  # no temp left
+
+
+def test_a_notebook_starts_after_the_longest_chain_and_its_makers():
+    a = pipeline.NotebookRun("a", outputs=("results/a.csv",), minutes=1.0)
+    b = pipeline.NotebookRun("b", inputs=("results/a.csv",), minutes=2.0)
+    c = pipeline.NotebookRun("c", minutes=0.5)
+    longest = pipeline._critical_minutes([a, b, c], {"a": set(), "b": {"a"}, "c": set()})
+    # a heads a chain of 1 + 2 minutes; b and c stand alone.
+    assert longest == {"a": 3.0, "b": 2.0, "c": 0.5}
+
+
+def test_no_notebook_starts_after_one_fails(paths, tmp_path, monkeypatch):
+    ran = _stub_papermill(monkeypatch, fail_on="02-table2-information-gain.ipynb")
+    import papermill as pm
+
+    with pytest.raises(pm.PapermillExecutionError):
+        pipeline.run_notebooks(
+            paths,
+            output_dir=tmp_path / "x",
+            results_dir=tmp_path / "r",
+            only=[
+                "01-table1-dataset.ipynb",
+                "02-table2-information-gain.ipynb",
+                "04-simulator.ipynb",
+            ],
+            progress=False,
+        )
+    assert [name for name, _ in ran] == [
+        "01-table1-dataset.ipynb",
+        "02-table2-information-gain.ipynb",
+    ]
+    state = json.loads((tmp_path / "r" / pipeline.INCOMPLETE_FILE).read_text())
+    assert state["02-table2-information-gain.ipynb"].startswith("failed")
+    assert state["04-simulator.ipynb"] == "not run yet"
+
+
+def test_jobs_below_one_are_refused(capsys):
+    with pytest.raises(SystemExit):
+        pipeline.main(["--jobs", "0"])
+    assert "--jobs must be at least 1" in capsys.readouterr().err
