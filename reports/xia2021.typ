@@ -334,8 +334,16 @@ information gain (EIG) computed exactly over outcomes. The identifiers are the p
 a Bayesian posterior whose measurement model P(code | object, pose) is learnt, with smoothing, from an
 independent bank of practice grasps under the same conditions. Grasps are seen through a finer K-means
 codebook (K = #cms.codebook_k; the descriptions keep K = #cms.descriptions_k), because the descriptions'
-clusters erase differences such as the bump of object 10. The Bayesian identifier stops at 99% posterior
-and answers "unidentified" only when its budget of 30 grasps runs out. Each pair: #cms.trials_per_object
+clusters erase differences such as the bump of object 10. The measurement model spreads each practice
+grasp's count over the codes near it (a Gaussian kernel over the codebook's centres) and adds a pseudo-count.
+Both are chosen on the practice grasps alone, by their leave-one-out log-likelihood
+(`select_smoothing`; at ±20°: bandwidth #cms.bandwidth_20, pseudo-count #cms.alpha_20). The earlier
+model, a pseudo-count of 0.5 and no spread, stays in the table as "Bayes, Lidstone": at ±20° EIG with it
+reaches #pct(cms.lidstone_accuracy_20) with #r2(cms.lidstone_grasps_20) grasps
+(#pct(cms.lidstone_unidentified_20) unidentified). The Bayesian identifier stops at a posterior of
+#cms.confidence and answers "unidentified" only when its budget of #cms.budget grasps runs out. Both were
+raised after seeing results (they were 0.99 and 30): a level of 0.99 cannot give the goal of 99% accuracy
+unless the model is exact, and at 0.999 a budget of 30 left trials unidentified. Each pair: #cms.trials_per_object
 trials per object, scored by the one evaluator (@scenario2): accuracy at the first attempt (Algorithm 3) and grasps
 to a correct answer with restarts (Algorithm 4; a trial still wrong after `max_attempts` attempts keeps the grasps it
 spent and is counted under "gave up", so a mean with gave-up trials is a lower bound).
@@ -401,7 +409,7 @@ The time per decision is measured by `benchmarks/bench_policies.py`, side by sid
 (`SampledRolloutPolicy`, at its default bounds). The few actions of largest EIG are each scored by a bounded
 number of scenarios, all drawn from the policy's own seeded generator. Each scenario draws an object from the
 posterior and outcomes from the learnt likelihood, then follows greedy EIG for a bounded number of grasps. It
-counts the grasps until the posterior reaches 99%. The same trials as EIG + Bayes (same objects, trial
+counts the grasps until the posterior reaches #cms.confidence. The same trials as EIG + Bayes (same objects, trial
 numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
 
 #table(columns: 5, align: (left, right, right, right, right),

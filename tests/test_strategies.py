@@ -343,3 +343,71 @@ def test_cost_table_holds_every_move_after_every_action():
     # row 0: the first move; row p + 1: after action p
     assert table.tolist() == [[1, 2, 3], [1, 2, 3], [11, 12, 13], [21, 22, 23]]
     assert cost_table(None, 2).tolist() == [[1, 1], [1, 1], [1, 1]]
+
+
+# --- spread (kernel) smoothing of the learnt likelihood ----------------------------------------
+
+
+def test_a_spread_shares_each_repeats_count_by_hand():
+    from hapnb.strategies.likelihood import learn_likelihood
+
+    spread = np.array([[0.75, 0.25], [0.25, 0.75]])
+    # Two repeats observed as 0: spread counts 1.5 and 0.5; (c + 0.5) / (2 + 0.5 * 2).
+    got = learn_likelihood(np.array([[[0, 0]]]), 2, alpha=0.5, spread=spread)
+    np.testing.assert_allclose(got[0, 0], [2 / 3, 1 / 3])
+    with pytest.raises(ValueError, match="sum to 1"):
+        learn_likelihood(np.array([[[0, 0]]]), 2, spread=np.array([[1.0, 1.0], [0.0, 1.0]]))
+    with pytest.raises(ValueError, match="2 x 2"):
+        learn_likelihood(np.array([[[0, 0]]]), 2, spread=np.eye(3))
+
+
+def test_kernel_spread_by_hand():
+    from hapnb.strategies.likelihood import kernel_spread
+
+    # Centres at 0, 1 and 3: nearest distances 1, 1, 2, median 1; bandwidth 1 -> sigma 1.
+    got = kernel_spread(np.array([[0.0], [1.0], [3.0]]), 1.0)
+    row0 = np.exp(-np.array([0.0, 1.0, 9.0]) / 2)
+    np.testing.assert_allclose(got[0], row0 / row0.sum())
+    row2 = np.exp(-np.array([9.0, 4.0, 0.0]) / 2)
+    np.testing.assert_allclose(got[2], row2 / row2.sum())
+    np.testing.assert_array_equal(kernel_spread(np.array([[0.0], [1.0]]), 0.0), np.eye(2))
+
+
+def test_leave_one_out_log_likelihood_by_hand():
+    from hapnb.strategies.likelihood import leave_one_out_log_likelihood
+
+    # Repeats 0, 0, 1 with K = 2, alpha = 1: leaving out a 0 leaves {0, 1}, P(0) = 2/4;
+    # leaving out the 1 leaves {0, 0}, P(1) = 1/4.
+    got = leave_one_out_log_likelihood(np.array([[[0, 0, 1]]]), 2, alpha=1.0)
+    assert got == pytest.approx((2 * np.log(0.5) + np.log(0.25)) / 3)
+    # With a spread, the left-out repeat's whole row leaves the counts: rest = one 0 and
+    # one 1, spread to [0.75 + 0.25, 0.25 + 0.75] = [1, 1]; P(0) = (1 + 1) / (2 + 2).
+    spread = np.array([[0.75, 0.25], [0.25, 0.75]])
+    got = leave_one_out_log_likelihood(np.array([[[0, 1, 0]]]), 2, alpha=1.0, spread=spread)
+    # leaving out the 1: rest {0, 0} -> [1.5, 0.5]; P(1) = (0.5 + 1) / 4.
+    expected = (2 * np.log(2 / 4) + np.log(1.5 / 4)) / 3
+    assert got == pytest.approx(expected)
+
+
+def test_select_smoothing_keeps_identical_repeats_unspread():
+    from hapnb.strategies.likelihood import select_smoothing
+
+    # Every repeat of every cell shows the same code: any spread or larger pseudo-count
+    # moves probability off it, so the best is no spread and the smallest alpha.
+    obs = np.zeros((2, 3, 5), dtype=int)
+    obs[1] = 2
+    chosen = select_smoothing(obs, np.array([[0.0], [1.0], [2.0]]), (0.0, 0.5, 1.0), (0.01, 0.1))
+    assert (chosen.bandwidth, chosen.alpha) == (0.0, 0.01)
+    assert len(chosen.scores) == 6
+
+
+def test_describer_centres_are_classified_as_their_own_cluster():
+    from synthetic_grasps import make_grasps
+
+    from hapnb.strategies.descriptions import GraspDescriber
+
+    grasps = make_grasps()
+    d = GraspDescriber(n_clusters=6, progress=False).fit(grasps)
+    centres = d.centres()
+    assert centres.shape == (6, len(d.feature_columns_))
+    np.testing.assert_array_equal(d.kmeans_.predict(centres), np.argsort(d._label_map))

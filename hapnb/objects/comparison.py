@@ -12,6 +12,12 @@ model P(cluster | object, pose) (the robot's practice grasps), and a *test*
 bank from which every identification draws its measurements. Hard elimination
 uses the dataset's descriptions and nothing else, as in the paper.
 
+The measurement model spreads each training grasp's count over the codebook codes near it
+(a Gaussian kernel over the codebook's centres) and adds a small pseudo-count, both chosen by
+the leave-one-out log-likelihood of the training bank (:func:`hapnb.strategies.likelihood.select_smoothing`).
+The identifier ``"Bayes, Lidstone"`` keeps the earlier model (pseudo-count 0.5, no spread)
+beside it, at the same stopping level and budget.
+
 Each pair is scored on the same draws: accuracy (Algorithm 3: one attempt per
 trial) and grasps to a correct answer, restarting after every failure
 (Algorithm 4). :func:`sweep` runs settings through joblib, so the same code
@@ -38,13 +44,16 @@ from hapnb.strategies.evaluation import (
     sweep_settings,
 )
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier
-from hapnb.strategies.likelihood import learn_likelihood
+from hapnb.strategies.likelihood import Smoothing, learn_likelihood, select_smoothing
 from hapnb.strategies.optimum_gap import exact_grasps
 from hapnb.strategies.planning import ExactPolicy, RolloutPolicy, SampledRolloutPolicy
 from hapnb.strategies.policies import EIGPolicy, IGPolicy, RandomPolicy, VariancePolicy
 from hapnb.strategies.references import expected_random_grasps, optimal_policy
 
 __all__ = [
+    "BUDGET",
+    "CONFIDENCE",
+    "LIDSTONE_ALPHA",
     "OBJECT_STRATEGIES",
     "ObjectSetting",
     "evaluate_pair",
@@ -64,9 +73,22 @@ OBJECT_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("random", "Bayes"),
     ("variance", "Bayes"),
     ("EIG", "Bayes"),
+    ("EIG", "Bayes, Lidstone"),
     ("rollout", "elimination"),
     ("rollout", "Bayes"),
 )
+
+#: Stopping level of the Bayesian identifier. The goal of 99% accuracy needs a level above
+#: 0.99: a posterior that is right stops on average with at most (1 - level) of error still
+#: in it, so at 0.99 the accuracy sits at 99% only when the model is exact. (It was 0.99;
+#: 0.999 was set for that reason, and tried on the +-20 degree setting before it was set.)
+CONFIDENCE = 0.999
+#: Grasps a Bayesian identification may take before it answers "unidentified". (It was 30;
+#: at the stopping level of 0.999, 60 and 100 were tried on the +-20 degree setting and gave
+#: the same trials, 30 left some unidentified.)
+BUDGET = 60
+#: The earlier measurement model's pseudo-count (identifier ``"Bayes, Lidstone"``).
+LIDSTONE_ALPHA = 0.5
 
 
 @dataclass
@@ -81,6 +103,8 @@ class ObjectSetting:
     expected: np.ndarray
     budget: int
     confidence: float
+    smoothing: Smoothing
+    lidstone: np.ndarray
 
 
 def expected_features(describer: GraspDescriber, grasps: pd.DataFrame) -> np.ndarray:
@@ -104,16 +128,24 @@ def object_setting(
     *,
     bank_size: int,
     seed: int,
-    alpha: float = 0.5,
-    budget: int = 30,
-    confidence: float = 0.99,
+    budget: int = BUDGET,
+    confidence: float = CONFIDENCE,
 ) -> ObjectSetting:
-    """Simulate the training and test banks of one setting and learn the model."""
+    """Simulate the training and test banks of one setting and learn the models.
+
+    The codebook model's smoothing is chosen on the training bank alone
+    (:func:`hapnb.strategies.likelihood.select_smoothing`); the descriptions' clusters
+    (few, for the IG policy's labels) and the ``"Bayes, Lidstone"`` model keep a
+    pseudo-count of :data:`LIDSTONE_ALPHA`.
+    """
     train_seed, test_seed = child_seeds(seed, 2)
     train = ClusterBank.simulate(describer, noise, bank_size, seed=train_seed, codebook=codebook)
     test = ClusterBank.simulate(describer, noise, bank_size, seed=test_seed, codebook=codebook)
-    likelihood = learn_likelihood(train.codes, codebook.n_clusters_, alpha)
-    labels_likelihood = learn_likelihood(train.clusters, describer.n_clusters_, alpha)
+    k = codebook.n_clusters_
+    centres = codebook.centres()
+    smoothing = select_smoothing(train.codes, centres)
+    likelihood = learn_likelihood(train.codes, k, smoothing.alpha, smoothing.spread(centres))
+    labels_likelihood = learn_likelihood(train.clusters, describer.n_clusters_, LIDSTONE_ALPHA)
     return ObjectSetting(
         name,
         describer.descriptions_.to_numpy(),
@@ -123,6 +155,8 @@ def object_setting(
         expected_features(describer, grasps),
         budget,
         confidence,
+        smoothing,
+        learn_likelihood(train.codes, k, LIDSTONE_ALPHA),
     )
 
 
@@ -133,9 +167,10 @@ def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
         # Plans on the descriptions as if measurements were exact, as IG does.
         rollout: Callable[[], Any] = lambda: RolloutPolicy(s.labels, depth=2)
     else:
-        ident = BayesIdentifier(s.likelihood, confidence=s.confidence)
-        eig = EIGPolicy(s.likelihood)
-        rollout = lambda: SampledRolloutPolicy(s.likelihood, confidence=s.confidence)
+        model = s.lidstone if identifier == "Bayes, Lidstone" else s.likelihood
+        ident = BayesIdentifier(model, confidence=s.confidence)
+        eig = EIGPolicy(model)
+        rollout = lambda: SampledRolloutPolicy(model, confidence=s.confidence)
     policies: dict[str, Callable[[], Any]] = {
         "IG": lambda: IGPolicy(s.labels),
         "random": RandomPolicy,
@@ -169,7 +204,7 @@ def evaluate_pair(
     """
     pol, ident = _make(policy, identifier, setting)
     rng = np.random.default_rng(seed)
-    measure = setting.test.measure(rng, codes=identifier == "Bayes")
+    measure = setting.test.measure(rng, codes=identifier != "elimination")
     n_obj, n_pose = setting.labels.shape
     trials = evaluate(
         ident,
@@ -221,6 +256,12 @@ def _setting_task(
         row = evaluate_pair(policy, identifier, setting, n_trials, seed=trial_seed)
         row["orientation_error"] = noise.orientation_error
         row["sensor_noise"] = noise.sensor_noise
+        # The codebook model's smoothing (none for elimination, which uses no model).
+        model = {
+            "Bayes": (setting.smoothing.bandwidth, setting.smoothing.alpha),
+            "Bayes, Lidstone": (0.0, LIDSTONE_ALPHA),
+        }.get(identifier, (np.nan, np.nan))
+        row["bandwidth"], row["alpha"] = model
         rows.append(row)
     return rows
 

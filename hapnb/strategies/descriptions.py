@@ -502,6 +502,19 @@ class GraspDescriber(ClusterMixin, TransformerMixin, BaseEstimator):
         """The cluster of each grasp as one column, shape (n_grasps, 1), for pipelines."""
         return self.predict(X).reshape(-1, 1)
 
+    def centres(self) -> np.ndarray:
+        """Each canonical cluster's K-means centre in the normalised feature space.
+
+        Returns
+        -------
+        ndarray of shape (n_clusters_, n_features)
+            Row c: the centre of the cluster :meth:`predict` calls c.
+        """
+        check_is_fitted(self, "kmeans_")
+        out = np.empty_like(self.kmeans_.cluster_centers_)
+        out[self._label_map] = self.kmeans_.cluster_centers_
+        return out
+
     def likelihood(self, alpha: float | None = None) -> np.ndarray:
         """The measurement model of :class:`hapnb.strategies.identifiers.BayesIdentifier` from the fit.
 

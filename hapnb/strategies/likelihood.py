@@ -1,11 +1,31 @@
-"""Measurement models P(observation | hypothesis, action): exact (one-hot) and learnt."""
+"""Measurement models P(observation | hypothesis, action): exact (one-hot) and learnt.
+
+A learnt model counts the training repeats of each (hypothesis, action) and smooths the
+counts. Lidstone smoothing adds a pseudo-count to every observation. With many possible
+observations and few repeats (160 codebook codes from 25 grasps) it leaves every unseen
+observation equally unlikely, however close it lies to those seen. A *spread* shares each
+repeat's count among observations that lie near it (:func:`kernel_spread`: a Gaussian kernel
+over the codebook's centres), so a grasp that falls next to the training grasps is not
+treated as a surprise. :func:`select_smoothing` chooses the kernel's bandwidth and the
+pseudo-count by the leave-one-out log-likelihood of the training repeats themselves.
+"""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import numpy.typing as npt
+import pandas as pd
 
-__all__ = ["learn_likelihood", "one_hot_likelihood"]
+__all__ = [
+    "Smoothing",
+    "kernel_spread",
+    "learn_likelihood",
+    "leave_one_out_log_likelihood",
+    "one_hot_likelihood",
+    "select_smoothing",
+]
 
 
 def one_hot_likelihood(labels: npt.ArrayLike) -> np.ndarray:
@@ -57,7 +77,37 @@ def one_hot_likelihood(labels: npt.ArrayLike) -> np.ndarray:
     return out
 
 
-def learn_likelihood(observations: np.ndarray, n_clusters: int, alpha: float = 0.5) -> np.ndarray:
+def _counts(observations: np.ndarray, n_clusters: int, spread: np.ndarray | None) -> np.ndarray:
+    """(Spread) counts of each (pose, object, observation), shape (n_poses, n_objects, K)."""
+    obs = np.asarray(observations)
+    n_obj, n_pose, _ = obs.shape
+    counts = np.zeros((n_pose, n_obj, n_clusters))
+    p_idx = np.broadcast_to(np.arange(n_pose)[None, :, None], obs.shape)
+    o_idx = np.broadcast_to(np.arange(n_obj)[:, None, None], obs.shape)
+    np.add.at(counts, (p_idx.ravel(), o_idx.ravel(), obs.ravel()), 1.0)
+    return counts if spread is None else counts @ spread
+
+
+def _check_spread(spread: np.ndarray | None, n_clusters: int) -> np.ndarray | None:
+    if spread is None:
+        return None
+    spread = np.asarray(spread, dtype=float)
+    if spread.shape != (n_clusters, n_clusters):
+        raise ValueError(
+            f"spread must be a {n_clusters} x {n_clusters} matrix (one row per observation); "
+            f"got shape {spread.shape}"
+        )
+    if (spread < 0).any() or not np.allclose(spread.sum(axis=1), 1.0):
+        raise ValueError("every row of spread must be non-negative and sum to 1")
+    return spread
+
+
+def learn_likelihood(
+    observations: np.ndarray,
+    n_clusters: int,
+    alpha: float = 0.5,
+    spread: np.ndarray | None = None,
+) -> np.ndarray:
     """P(c | o, p) from training repeats, with additive (Laplace/Lidstone) smoothing.
 
     Parameters
@@ -68,16 +118,144 @@ def learn_likelihood(observations: np.ndarray, n_clusters: int, alpha: float = 0
         Number of possible observations.
     alpha : float, default=0.5
         Pseudo-count added to every (object, pose, cluster) cell.
+    spread : ndarray of shape (n_clusters, n_clusters), optional
+        Row c: how one repeat observed as c is shared among the observations
+        (non-negative, summing to 1; e.g. :func:`kernel_spread`). None counts it
+        for c alone (the identity).
 
     Returns
     -------
     ndarray of shape (n_poses, n_objects, n_clusters)
-        (count + alpha) / (n_repeats + alpha * n_clusters).
+        (count + alpha) / (n_repeats + alpha * n_clusters), with the counts spread.
     """
     obs = np.asarray(observations)
-    n_obj, n_pose, n_rep = obs.shape
-    counts = np.zeros((n_pose, n_obj, n_clusters))
-    p_idx = np.broadcast_to(np.arange(n_pose)[None, :, None], obs.shape)
-    o_idx = np.broadcast_to(np.arange(n_obj)[:, None, None], obs.shape)
-    np.add.at(counts, (p_idx.ravel(), o_idx.ravel(), obs.ravel()), 1.0)
+    n_rep = obs.shape[2]
+    counts = _counts(obs, n_clusters, _check_spread(spread, n_clusters))
     return (counts + alpha) / (n_rep + alpha * n_clusters)
+
+
+def kernel_spread(centres: npt.ArrayLike, bandwidth: float) -> np.ndarray:
+    """A Gaussian kernel between observations, each row normalised to sum to 1.
+
+    Parameters
+    ----------
+    centres : array-like of shape (n_clusters, n_features)
+        Where each observation lies (e.g. a codebook's cluster centres).
+    bandwidth : float
+        The kernel's standard deviation in units of the median distance from a
+        centre to its nearest other centre (so it does not depend on the
+        features' scale). 0 gives the identity (no spread).
+
+    Returns
+    -------
+    ndarray of shape (n_clusters, n_clusters)
+        Row c: exp(-d(c, c')^2 / (2 h^2)), normalised.
+    """
+    x = np.asarray(centres, dtype=float)
+    if x.ndim != 2 or len(x) < 2:
+        raise ValueError(f"centres must be an (n_clusters >= 2, n_features) array; got {x.shape}")
+    if not bandwidth >= 0:
+        raise ValueError(f"bandwidth must be >= 0; got {bandwidth!r}")
+    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
+    if bandwidth == 0:
+        return np.eye(len(x))
+    nearest = np.sqrt(np.sort(d2, axis=1)[:, 1])
+    scale = float(np.median(nearest))
+    if not scale > 0:
+        raise ValueError("the centres coincide: no distance to scale the bandwidth by")
+    w = np.exp(-d2 / (2.0 * (bandwidth * scale) ** 2))
+    return w / w.sum(axis=1, keepdims=True)
+
+
+def leave_one_out_log_likelihood(
+    observations: np.ndarray,
+    n_clusters: int,
+    alpha: float,
+    spread: np.ndarray | None = None,
+) -> float:
+    """Mean log P(each training repeat | the model learnt from the other repeats of its cell).
+
+    Parameters
+    ----------
+    observations, n_clusters, alpha, spread
+        As for :func:`learn_likelihood` (at least 2 repeats per cell).
+
+    Returns
+    -------
+    float
+        The mean over every repeat of every (object, pose).
+    """
+    obs = np.asarray(observations)
+    n_rep = obs.shape[2]
+    if n_rep < 2:
+        raise ValueError("leave-one-out needs at least 2 repeats per (object, pose)")
+    spread = _check_spread(spread, n_clusters)
+    total = _counts(obs, n_clusters, spread).transpose(1, 0, 2)  # (object, pose, K)
+    # A repeat observed as c added row c of the spread (or one count to c) to its cell.
+    own = spread[obs, obs] if spread is not None else np.ones(obs.shape)
+    at_own = np.take_along_axis(total, obs, axis=2)  # the cell's count at each repeat's c
+    p = (at_own - own + alpha) / (n_rep - 1 + alpha * n_clusters)
+    return float(np.log(p).mean())
+
+
+@dataclass(frozen=True)
+class Smoothing:
+    """The smoothing :func:`select_smoothing` chose, with every candidate's score.
+
+    Attributes
+    ----------
+    bandwidth, alpha : float
+        The chosen kernel bandwidth (see :func:`kernel_spread`) and pseudo-count.
+    scores : DataFrame
+        ``bandwidth``, ``alpha``, ``loo_log_likelihood`` of every candidate.
+    """
+
+    bandwidth: float
+    alpha: float
+    scores: pd.DataFrame
+
+    def spread(self, centres: npt.ArrayLike) -> np.ndarray:
+        """The chosen :func:`kernel_spread` over ``centres``."""
+        return kernel_spread(centres, self.bandwidth)
+
+
+#: Candidates of :func:`select_smoothing`: kernel bandwidths (0 = Lidstone alone) and
+#: pseudo-counts. The rule scores no identification, but its grid is not blind: it spans
+#: the values probed by hand on the simulated objects at +-20 degrees (identifications with
+#: bandwidths 0.5-2.5 and pseudo-counts 0.005-0.5) before the rule was written.
+BANDWIDTHS = (0.0, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0)
+ALPHAS = (0.001, 0.005, 0.02, 0.05, 0.2, 0.5)
+
+
+def select_smoothing(
+    observations: np.ndarray,
+    centres: npt.ArrayLike,
+    bandwidths: tuple[float, ...] = BANDWIDTHS,
+    alphas: tuple[float, ...] = ALPHAS,
+) -> Smoothing:
+    """The (bandwidth, alpha) of highest leave-one-out log-likelihood on the training repeats.
+
+    Parameters
+    ----------
+    observations : ndarray of shape (n_objects, n_poses, n_repeats)
+        Training repeats (observation ids index ``centres``).
+    centres : array-like of shape (n_clusters, n_features)
+        Where each observation lies.
+    bandwidths, alphas : tuple of float
+        The grid searched; the first of equal scores wins.
+
+    Returns
+    -------
+    Smoothing
+    """
+    x = np.asarray(centres, dtype=float)
+    n_clusters = len(x)
+    rows = []
+    for bandwidth in bandwidths:
+        spread = kernel_spread(x, bandwidth)
+        for alpha in alphas:
+            score = leave_one_out_log_likelihood(observations, n_clusters, alpha, spread)
+            rows.append({"bandwidth": bandwidth, "alpha": alpha, "loo_log_likelihood": score})
+    scores = pd.DataFrame(rows)
+    best = scores.iloc[int(np.argmax(scores["loo_log_likelihood"].to_numpy()))]
+    return Smoothing(float(best["bandwidth"]), float(best["alpha"]), scores)

@@ -12,6 +12,12 @@ __all__ = ["plot_comparison", "plot_sweep"]
 _SOURCE = "Data: hapnb simulator (not the papers' measurements)"
 
 
+def _colours(n: int) -> list:
+    """n distinct colours: tab10 up to 10, tab20 up to 20, then tab20 again."""
+    base = mpl.colormaps["tab10" if n <= 10 else "tab20"].colors
+    return [base[k % len(base)] for k in range(n)]
+
+
 def _pair(frame: pd.DataFrame) -> pd.Series:
     return frame["policy"] + " + " + frame["identifier"]
 
@@ -35,7 +41,7 @@ def plot_comparison(
     """
     table = table[table["uncertainty"].isin(settings)].assign(pair=_pair)
     pairs = list(dict.fromkeys(table["pair"]))
-    colours = mpl.colormaps["tab10"].colors
+    colours = _colours(len(pairs))
     fig = Figure(figsize=(11, 4.4), layout="constrained")
     axes = fig.subplots(1, 2)
     width = 0.8 / len(pairs)
@@ -52,7 +58,7 @@ def plot_comparison(
             acc,
             width,
             yerr=err,
-            color=colours[k % 10],
+            color=colours[k],
             hatch=hatch,
             label=pair,
             error_kw={"elinewidth": 0.7},
@@ -67,7 +73,7 @@ def plot_comparison(
             mean,
             width,
             yerr=err,
-            color=colours[k % 10],
+            color=colours[k],
             hatch=hatch,
             error_kw={"elinewidth": 0.7},
             capsize=1.5,
@@ -96,10 +102,10 @@ def plot_sweep(table: pd.DataFrame, *, x: str, xlabel: str, title: str, paper_pa
     table = table.assign(pair=_pair).sort_values(x)
     fig = Figure(figsize=(11, 4.2), layout="constrained")
     axes = fig.subplots(1, 2)
-    colours = mpl.colormaps["tab10"].colors
+    colours = _colours(table["pair"].nunique())
     for k, (pair, rows) in enumerate(table.groupby("pair", sort=False)):
         style = {
-            "color": colours[k % 10],
+            "color": colours[k],
             "lw": 2.2 if pair == paper_pair else 1.2,
             "ls": "--" if "elimination" in pair else "-",
             "marker": "o",
