@@ -236,7 +236,9 @@ replaced (its last report, kept in `reports/planar_model_results.toml`):
 The strategy interface of `hapnb.strategies` runs on the beams too. Hypotheses are the #sg.n_pairs beam-angle pairs
 of the first glance, and actions are the cumulative AoA shifts. The identifiers are the paper's votes above
 τ = #pct(pb.table2.tau) (with the carry-over rule above), Xia et al.'s hard elimination on the beams' own K-means
-descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt from the training grasps.
+descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt from the training grasps,
+smoothed as on the objects: each training grasp is spread over the codebook codes near it, by the bandwidth of highest
+leave-one-out log-likelihood (column `bandwidth`), and Perks' pseudo-count 1/K is added (it was a pseudo-count of 0.5).
 The policies are the variance rule, EIG, Algorithm 1's IG and random. Every one of the #sg.n_pairs starts is run,
 with glances drawn from a bank of fresh simulated grasps (the same draws for every pair), at the calibrated
 noise and at the planned noise `BEAM_NOISE` (scale 1). Every pair is scored by the one evaluator of both studies
@@ -254,11 +256,14 @@ planned noise. Hatched: the beam paper's method. Simulated data.])
     r2(float(r.mean_grasps)) + " (" + r2(float(r.ci_low)) + "–" + r2(float(r.ci_high)) + ")", r.gave_up)).flatten(),
 )
 
-The beam paper's votes are the fastest when they are right. They are the least accurate at the planned noise,
-where a wrong vote above τ ends a run. The Bayesian identifier with EIG is correct from every start at both
-noise levels, at the cost of more glances. The variance rule is a poor partner for the Bayesian identifier:
-it ignores what has already been observed, and it can return to shifts that no longer separate the
-candidates.
+#let eigb = cmb.filter(r => r.policy == "EIG" and r.identifier == "Bayes")
+The beam paper's votes are the fastest when they are right; a wrong vote above τ ends a run. The Bayesian identifier
+with EIG answers only once its posterior reaches 99%, and within its budget of 10 glances it does not always get
+there: it leaves #eigb.map(r => pct(float(r.unidentified)) + " of the starts unidentified at the " + r.uncertainty + " noise").join(" and "),
+where its accuracy is #eigb.map(r => pct(float(r.accuracy))).join(" and "). The members that read alike from
+several angles (the precision grasps of I 50 and I 75 above) are where it runs out. The variance rule is a poor
+partner for the Bayesian identifier: it ignores what has already been observed, and it can return to shifts that
+no longer separate the candidates.
 
 #figure(image("figures/comparison_beams_sweep.png", width: 100%), caption: [Where each strategy breaks as the
 gripper noise grows. Simulated data.])

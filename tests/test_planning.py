@@ -281,3 +281,21 @@ def test_sampled_rollout_refuses_a_cost_that_is_not_positive():
     free_repeat = TurnCost(seconds_per_glance=0.0, seconds_per_degree=0.1, step=90.0, n_actions=4)
     with pytest.raises(ValueError, match="positive and finite"):
         SampledRolloutPolicy(lik, cost=free_repeat)
+
+
+def test_the_sampled_rollout_keeps_planning_when_pruning_would_leave_one_hypothesis():
+    # Three hypotheses; action 0 tells them apart, action 1 does not. The belief holds
+    # 1.5e-4 outside the top, in two hypotheses each below prune (1e-4) x top, so pruning
+    # alone keeps one hypothesis (nothing to learn) while the identifier, at 0.9999, goes on.
+    lik = np.array(
+        [
+            [[0.98, 0.01, 0.01], [0.01, 0.98, 0.01], [0.01, 0.01, 0.98]],
+            [[1 / 3] * 3] * 3,
+        ]
+    )
+    ident = BayesIdentifier(lik, confidence=0.9999)
+    ident.log_post = np.log(np.array([1 - 1.5e-4, 7.5e-5, 7.5e-5]))
+    assert not ident.finished()
+    policy = SampledRolloutPolicy(lik, confidence=0.9999, seed=1)
+    rng = np.random.default_rng(0)
+    assert policy.choose(ident, np.ones(2, dtype=bool), rng) == 0

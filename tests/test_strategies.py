@@ -397,6 +397,8 @@ def test_select_smoothing_keeps_identical_repeats_unspread():
     obs = np.zeros((2, 3, 5), dtype=int)
     obs[1] = 2
     chosen = select_smoothing(obs, np.array([[0.0], [1.0], [2.0]]), (0.0, 0.5, 1.0), (0.01, 0.1))
+    default = select_smoothing(obs, np.array([[0.0], [1.0], [2.0]]), (0.0, 0.5))
+    assert (default.bandwidth, default.alpha) == (0.0, 1 / 3)  # Perks: 1 / K
     assert (chosen.bandwidth, chosen.alpha) == (0.0, 0.01)
     assert len(chosen.scores) == 6
 

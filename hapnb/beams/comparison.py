@@ -45,7 +45,7 @@ from hapnb.sim import Noise, simulate_grasps
 from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import evaluate, summarise, sweep_settings
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier, Observing
-from hapnb.strategies.likelihood import learn_likelihood
+from hapnb.strategies.likelihood import Smoothing, learn_likelihood, select_smoothing
 from hapnb.strategies.planning import SampledRolloutPolicy, TurnCost
 from hapnb.strategies.policies import EIGPolicy, IGPolicy, RandomPolicy, StartAt, VariancePolicy
 
@@ -102,6 +102,8 @@ class BeamSetup:
         Description cluster of class (b, theta0 + s): the label table of elimination.
     likelihood : ndarray of shape (36, 324, K)
         P(code | hypothesis, shift), learnt from the training grasps.
+    smoothing : Smoothing, optional
+        How ``likelihood`` was smoothed (:func:`hapnb.strategies.likelihood.select_smoothing`).
     """
 
     name: str
@@ -112,6 +114,7 @@ class BeamSetup:
     bank_code: np.ndarray
     table: np.ndarray
     likelihood: np.ndarray
+    smoothing: Smoothing | None = None
     rows_of_class: list = field(default_factory=list)
 
     @property
@@ -127,12 +130,12 @@ def beam_setup(
     seed: int,
     bank_size: int = 10,
     codebook_k: int = 120,
-    alpha: float = 0.5,
 ) -> BeamSetup:
     """Dataset, forest, descriptions, codebook and glance bank of one noise setting.
 
-    ``alpha`` is the Lidstone smoothing of the learnt likelihood
-    (:func:`hapnb.strategies.likelihood.learn_likelihood`).
+    The learnt likelihood is smoothed as on the objects: each training grasp spread over
+    the codebook codes near it, by the bandwidth of highest leave-one-out log-likelihood,
+    plus Perks' pseudo-count 1 / K (:func:`hapnb.strategies.likelihood.select_smoothing`).
     """
     data_seed, bank_seed = child_seeds(seed, 2)
     data: BeamDataset = build_beam_dataset(noise, seed=data_seed)
@@ -149,15 +152,19 @@ def beam_setup(
         index=data.beams, columns=list(range(-170, 190, 10))
     ).to_numpy()
     table = desc.reshape(-1)[problem.shifted]
-    # Training codes of each class, as (class, 1, repeat) for the one likelihood learner;
-    # classes with fewer repeats are padded with -1 (not counted).
+    # Training codes of each class, as (class, 1, repeat) for the one likelihood learner
+    # (every class has the same number of repeats).
     train_codes = codebook.predict(train)
     train_class = np.array([index[lab] for lab in train["label"]])
     per_class = np.bincount(train_class, minlength=len(data.labels))
     if (per_class != per_class[0]).any():
         raise ValueError("every class needs the same number of training grasps")
     codes = train_codes[np.argsort(train_class, kind="stable")].reshape(len(data.labels), 1, -1)
-    per_class_lik = learn_likelihood(codes, codebook.n_clusters_, alpha)[0]  # (324, K)
+    centres = codebook.centres()
+    smoothing = select_smoothing(codes, centres)
+    per_class_lik = learn_likelihood(  # (324, K)
+        codes, codebook.n_clusters_, smoothing.alpha, smoothing.spread(centres)
+    )[0]
     likelihood = np.transpose(per_class_lik[problem.shifted], (1, 0, 2))  # (36, 324, K)
     bank = pd.concat(
         [
@@ -187,6 +194,7 @@ def beam_setup(
         codebook.predict(bank),
         table,
         likelihood,
+        smoothing,
     )
     setup.rows_of_class = [np.flatnonzero(bank_class == c) for c in range(len(data.labels))]
     return setup
@@ -301,6 +309,9 @@ def _beam_task(
             start_stride=start_stride,
         )
         row["sensor_noise"] = noise.sensor_noise
+        bayes = identifier == "Bayes" and setup.smoothing is not None
+        row["bandwidth"] = setup.smoothing.bandwidth if bayes else np.nan
+        row["alpha"] = setup.smoothing.alpha if bayes else np.nan
         rows.append(row)
     return rows
 

@@ -13,8 +13,9 @@ bank from which every identification draws its measurements. Hard elimination
 uses the dataset's descriptions and nothing else, as in the paper.
 
 The measurement model spreads each training grasp's count over the codebook codes near it
-(a Gaussian kernel over the codebook's centres) and adds a small pseudo-count, both chosen by
-the leave-one-out log-likelihood of the training bank (:func:`hapnb.strategies.likelihood.select_smoothing`).
+(a Gaussian kernel over the codebook's centres, its bandwidth chosen by the leave-one-out
+log-likelihood of the training bank: :func:`hapnb.strategies.likelihood.select_smoothing`) and
+adds Perks' pseudo-count 1 / K.
 The identifier ``"Bayes, Lidstone"`` keeps the earlier model (pseudo-count 0.5, no spread)
 beside it, at the same stopping level and budget.
 

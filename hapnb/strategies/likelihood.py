@@ -6,8 +6,9 @@ observations and few repeats (160 codebook codes from 25 grasps) it leaves every
 observation equally unlikely, however close it lies to those seen. A *spread* shares each
 repeat's count among observations that lie near it (:func:`kernel_spread`: a Gaussian kernel
 over the codebook's centres), so a grasp that falls next to the training grasps is not
-treated as a surprise. :func:`select_smoothing` chooses the kernel's bandwidth and the
-pseudo-count by the leave-one-out log-likelihood of the training repeats themselves.
+treated as a surprise. :func:`select_smoothing` chooses the kernel's bandwidth by the
+leave-one-out log-likelihood of the training repeats themselves; the pseudo-count stays a
+prior (Perks' 1 / K).
 """
 
 from __future__ import annotations
@@ -219,21 +220,28 @@ class Smoothing:
         return kernel_spread(centres, self.bandwidth)
 
 
-#: Candidates of :func:`select_smoothing`: kernel bandwidths (0 = Lidstone alone) and
-#: pseudo-counts. The rule scores no identification, but its grid is not blind: it spans
-#: the values probed by hand on the simulated objects at +-20 degrees (identifications with
-#: bandwidths 0.5-2.5 and pseudo-counts 0.005-0.5) before the rule was written.
+#: Bandwidths :func:`select_smoothing` tries (0 = no spread). The rule scores no
+#: identification, but its grid is not blind: it spans the values probed by hand on the
+#: simulated objects at +-20 degrees (identifications with bandwidths 0.5-2.5) before the
+#: rule was written.
 BANDWIDTHS = (0.0, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0)
-ALPHAS = (0.001, 0.005, 0.02, 0.05, 0.2, 0.5)
 
 
 def select_smoothing(
     observations: np.ndarray,
     centres: npt.ArrayLike,
     bandwidths: tuple[float, ...] = BANDWIDTHS,
-    alphas: tuple[float, ...] = ALPHAS,
+    alphas: tuple[float, ...] | None = None,
 ) -> Smoothing:
     """The (bandwidth, alpha) of highest leave-one-out log-likelihood on the training repeats.
+
+    The pseudo-count is a prior, not estimated by default: leaving one of n repeats out
+    cannot see observations rarer than about 1/n, and over a grid of pseudo-counts the
+    criterion ran to the grid's floor (0.001 on 4 of the 6 object settings), leaving far
+    codes almost impossible. By default it is Perks' 1 / K (one pseudo-observation per cell,
+    spread over the K observations), as in
+    :meth:`hapnb.strategies.descriptions.GraspDescriber.likelihood`, and only the
+    bandwidth is chosen.
 
     Parameters
     ----------
@@ -241,8 +249,10 @@ def select_smoothing(
         Training repeats (observation ids index ``centres``).
     centres : array-like of shape (n_clusters, n_features)
         Where each observation lies.
-    bandwidths, alphas : tuple of float
-        The grid searched; the first of equal scores wins.
+    bandwidths : tuple of float
+        The bandwidths tried (see :func:`kernel_spread`).
+    alphas : tuple of float, optional
+        Pseudo-counts tried; ``(1 / K,)`` by default. The first of equal scores wins.
 
     Returns
     -------
@@ -250,6 +260,7 @@ def select_smoothing(
     """
     x = np.asarray(centres, dtype=float)
     n_clusters = len(x)
+    alphas = (1.0 / n_clusters,) if alphas is None else alphas
     rows = []
     for bandwidth in bandwidths:
         spread = kernel_spread(x, bandwidth)

@@ -369,7 +369,8 @@ class SampledRolloutPolicy:
         Actions scored, scenarios per action, steps per scenario.
     prune : float, default=1e-4
         Hypotheses below ``prune`` times the top posterior are left out of the
-        planning (never out of the identifier).
+        planning (never out of the identifier), unless that would leave a single
+        group: then every hypothesis of positive posterior stays in.
     seed : int, default=0
         Seed of the policy's own generator (scenarios never draw from the
         loop's generator). Each identification reseeds from
@@ -471,6 +472,11 @@ class SampledRolloutPolicy:
     ) -> int | None:
         post = identifier.belief()
         keep = np.flatnonzero(post >= self.prune * post.max())
+        if np.unique(self._groups[keep]).size < 2:
+            # The identifier has not stopped, so the pruned hypotheses still hold more than
+            # its 1 - confidence (22 of 23 objects just below prune x top hold up to 0.0022):
+            # plan with every hypothesis left, not with one group, which has nothing to learn.
+            keep = np.flatnonzero(post > 0)
         log_post = np.log(post[keep])
         log_post -= logsumexp(log_post)
         kept = self._gain.restricted(keep)
