@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from hapnb.strategies.evaluation import exact_measure
@@ -299,3 +300,19 @@ def test_the_sampled_rollout_keeps_planning_when_pruning_would_leave_one_hypothe
     policy = SampledRolloutPolicy(lik, confidence=0.9999, seed=1)
     rng = np.random.default_rng(0)
     assert policy.choose(ident, np.ones(2, dtype=bool), rng) == 0
+
+
+def test_random_table_ratios_do_not_depend_on_the_workers():
+    from hapnb.strategies.optimum_gap import random_table_ratios
+
+    policies = {"EIG": EIGPolicy.from_labels, "exact": ExactPolicy}
+    kwargs = {"n_tables": 3, "seed": 5, "policies": policies, "progress": False}
+    families = [(6, 4, 2), (5, 3, 3)]
+    one = random_table_ratios(families, n_jobs=1, **kwargs)
+    two = random_table_ratios(families, n_jobs=2, **kwargs)
+    kept = ["family", "table", "policy", "mean_grasps", "optimum", "ratio", "decisions"]
+    pd.testing.assert_frame_equal(one[kept], two[kept])
+    assert len(one) == 2 * 3 * 2
+    # Small tables fit the exact policy's budget: it is the optimum, table by table.
+    np.testing.assert_allclose(one.loc[one["policy"] == "exact", "ratio"], 1.0)
+    assert (one.loc[one["policy"] == "EIG", "ratio"] >= 1.0 - 1e-12).all()

@@ -556,3 +556,37 @@ def test_settle_window_is_the_trailing_mean_across_chunks():
     assert got[hold : 2 * hold].all()  # the full-period rocking averages out
     assert not (np.abs(vx[hold : 2 * hold]) < SETTLE_OBJECT_SPEED).all()  # its speed does not
     assert not got[3 * hold :].any()  # the drift is not still
+
+
+def test_the_physics_cache_is_shared_by_batches_that_differ_only_in_sensor_noise(
+    tmp_path, monkeypatch
+):
+    from hapnb.sim import cache as sim_cache
+    from hapnb.sim import simulate as sim_module
+
+    calls = []
+    settle = sim_module.settle_grasps
+
+    def counting(*args, **kwargs):
+        calls.append(args[2])
+        return settle(*args, **kwargs)
+
+    monkeypatch.setattr(sim_module, "settle_grasps", counting)
+    monkeypatch.delenv(sim_cache.ENV_VAR, raising=False)
+    batch = {"objects": [11, 12], "poses": [1, 5], "repeats": 2, "seed": 4}
+    quiet = Noise(orientation_error=10.0, sensor_noise=0.5)
+    loud = Noise(orientation_error=10.0, sensor_noise=3.0)
+    fresh = simulate_grasps("xia2021-objects", "reflex-takktile", noise=loud, **batch)
+    assert calls == [11, 12]
+    monkeypatch.setenv(sim_cache.ENV_VAR, str(tmp_path))
+    simulate_grasps("xia2021-objects", "reflex-takktile", noise=quiet, **batch)
+    assert calls == [11, 12, 11, 12]  # a new physics: simulated and stored
+    cached = simulate_grasps("xia2021-objects", "reflex-takktile", noise=loud, **batch)
+    assert calls == [11, 12, 11, 12]  # the same draws: read back, only the noise applied
+    pd.testing.assert_frame_equal(cached, fresh)
+    other = Noise(orientation_error=20.0, sensor_noise=3.0)
+    simulate_grasps("xia2021-objects", "reflex-takktile", noise=other, **batch)
+    assert calls[4:] == [11, 12]  # other angles: simulated again
+    stored = sorted(tmp_path.glob("*.pkl"))
+    assert len(stored) == 2
+    assert all(path.stat().st_mode & 0o044 == 0o044 for path in stored)  # readable by others

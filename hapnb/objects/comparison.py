@@ -238,6 +238,7 @@ def _setting_task(
     codebook: GraspDescriber,
     grasps: pd.DataFrame,
     bank_size: int,
+    bank_seed: int,
     n_trials: int,
     strategies: Sequence[tuple[str, str]],
     planning_in: Collection[str] | None,
@@ -247,10 +248,10 @@ def _setting_task(
         for pair in strategies
         if planning_in is None or pair[0] != "rollout" or name in planning_in
     ]
-    bank_seed, trial_seed = child_seeds(seed, 2)
     setting = object_setting(
         name, describer, codebook, grasps, noise, bank_size=bank_size, seed=bank_seed
     )
+    trial_seed = seed
     rows = []
     for policy, identifier in strategies:
         # The same seed for every pair: they draw from the bank in the same stream.
@@ -290,8 +291,11 @@ def sweep(
     describer, codebook, grasps
         The fitted dataset, the Bayesian identifier's finer codebook, and the grasps.
     bank_size, n_trials, seed
-        Grasps per (object, pose) in each bank; trials per object; base seed
-        (setting k uses the k-th of :func:`hapnb.seeds.child_seeds`, so a
+        Grasps per (object, pose) in each bank; trials per object; base seed. Its
+        first child seeds the banks of every setting (common random numbers: each
+        setting draws the same uniforms and normals, scaled by its own levels, so
+        settings that differ only in sensor noise share their physics through the
+        simulation cache); setting k's trials use the k-th child of its second (so a
         setting's numbers do not depend on where the work runs).
     strategies : sequence of (policy, identifier)
         The pairs.
@@ -308,10 +312,11 @@ def sweep(
     DataFrame
         One row per (setting, policy, identifier).
     """
+    bank_seed, trial_root = child_seeds(seed, 2)
     return sweep_settings(
         _setting_task,
         settings,
-        seed,
+        trial_root,
         desc="uncertainty settings",
         n_jobs=n_jobs,
         progress=progress,
@@ -319,6 +324,7 @@ def sweep(
         codebook=codebook,
         grasps=grasps,
         bank_size=bank_size,
+        bank_seed=bank_seed,
         n_trials=n_trials,
         strategies=strategies,
         planning_in=planning_in,

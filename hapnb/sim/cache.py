@@ -1,14 +1,16 @@
-"""Simulated datasets cached on disk, keyed by everything that determines them.
+"""Simulated physics cached on disk, keyed by everything that determines it.
 
-A simulated dataset is a pure function of the catalogue (its poses, sections and
-materials), the
-hand (its parameters), the poses, objects and repeats, the noise, the seed,
-the simulator's own source code and the MuJoCo version. :func:`cache_key`
-hashes all of them; :func:`load` and :func:`store` read and write one pickle
-per key in a cache folder. :func:`hapnb.sim.simulate_grasps` uses the folder
-named by the environment variable ``HAPNB_SIM_CACHE`` when it is set (``nox -s
-reproduce`` sets it to ``data/interim/sim-cache``), so a second run reuses
-every dataset; a generator seed is never cached, since it has no stable key.
+The physics of a batch of grasps (every grasp's settled pad forces, encoder angles and
+diagnostics, before any sensor or encoder noise) is a pure function of the catalogue (its
+poses, sections and materials), the hand (its parameters), each grasp's object, height and
+drawn approach angle and offset, the simulator's own source code and the MuJoCo version.
+:func:`cache_key` hashes all of them (the drawn values through :func:`array_digest`);
+:func:`load` and :func:`store` read and write one pickle per key in a cache folder.
+:func:`hapnb.sim.simulate_grasps` uses the folder named by the environment variable
+``HAPNB_SIM_CACHE`` when it is set (``nox -s reproduce`` sets it to
+``data/interim/sim-cache``), so a second run reuses every batch, and two batches drawn
+from the same seed that differ only in their sensor or encoder noise share one. The sensor
+models and their noise are applied after, on every call.
 """
 
 from __future__ import annotations
@@ -25,12 +27,13 @@ from pathlib import Path
 from typing import Any
 
 import mujoco
+import numpy as np
 
 from .catalogue import CATALOGUES, Catalogue
 from .hands import Hand
 from .noise import Noise
 
-__all__ = ["ENV_VAR", "cache_dir", "cache_key", "load", "store"]
+__all__ = ["ENV_VAR", "array_digest", "cache_dir", "cache_key", "load", "store"]
 
 #: Environment variable naming the cache folder.
 ENV_VAR = "HAPNB_SIM_CACHE"
@@ -67,6 +70,16 @@ def _describe(catalogue: Catalogue) -> list[Any]:
     ]
 
 
+def array_digest(*arrays: np.ndarray) -> str:
+    """A hex digest of the arrays' dtypes, shapes and bytes, in order."""
+    digest = hashlib.sha256()
+    for array in arrays:
+        a = np.ascontiguousarray(array)
+        digest.update(f"{a.dtype.str}{a.shape}".encode())
+        digest.update(a.tobytes())
+    return digest.hexdigest()
+
+
 def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
     """A hex digest of every input of a simulated dataset.
 
@@ -77,7 +90,7 @@ def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
     hand : Hand
         The hand.
     **inputs
-        Poses, objects, repeats, noise (a :class:`Noise`), seed and flags.
+        The rest of the inputs (JSON-serialisable, or a :class:`Noise`).
     """
     payload = {
         "catalogue": _describe(catalogue),

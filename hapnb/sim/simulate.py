@@ -578,6 +578,67 @@ def settle_grasps(
     )
 
 
+def _settle_batch(
+    cat: Catalogue,
+    hand: Hand,
+    chosen_objects: list,
+    obj_index: np.ndarray,
+    height_index: np.ndarray,
+    angle: np.ndarray,
+    shift: np.ndarray,
+    n_threads: int | None,
+    progress: bool,
+) -> dict[str, Any]:
+    """Settle every grasp of a batch, object by object: the noise-free pad forces and encoders.
+
+    Returns
+    -------
+    dict
+        ``force`` (n, n_pads), ``encoders`` (n, n_fingers, 2: proximal, spool, degrees),
+        ``diag`` (per-grasp diagnostics), ``stops``, ``touch`` and ``finger_speed``
+        (n, n_fingers).
+    """
+    n = len(angle)
+    n_f = len(hand.fingers)
+    force = np.empty((n, hand.n_pads))
+    encoders = np.empty((n, n_f, 2))
+    names = (
+        "object_shift_mm",
+        "object_yaw_deg",
+        "penetration_mm",
+        "indentation_mm",
+        "contact_force_n",
+        "standoff_mm",
+        "object_speed",
+        "duration_s",
+    )
+    diag = {name: np.empty(n) for name in names}
+    stops = np.empty((n, n_f), dtype=object)
+    touch = np.zeros((n, n_f), dtype=bool)
+    finger_speed = np.empty((n, n_f))
+    for k, obj in enumerate(tqdm(chosen_objects, desc="grasps by object", disable=not progress)):
+        sel = np.flatnonzero(obj_index == k)
+        settled = settle_grasps(
+            cat, hand, obj.id, height_index[sel], angle[sel], shift[sel], n_threads=n_threads
+        )
+        force[sel] = settled.pad_force
+        encoders[sel, :, 0] = settled.proximal
+        encoders[sel, :, 1] = settled.spool
+        for name in names:
+            diag[name][sel] = getattr(settled, name)
+        stops[sel] = settled.stops
+        touch[sel] = settled.touching
+        finger_speed[sel] = settled.finger_speed
+    return {
+        "force": force,
+        "encoders": encoders,
+        "diag": diag,
+        "stops": stops,
+        "touch": touch,
+        "finger_speed": finger_speed,
+    }
+
+
 def simulate_grasps(
     catalogue: str | Catalogue,
     hand: str | Hand,
@@ -626,8 +687,9 @@ def simulate_grasps(
     progress : bool, default=False
         Show a progress bar over objects.
     cache : bool, default=True
-        Reuse (and store) the result in the folder named by ``HAPNB_SIM_CACHE``
-        when it is set and ``seed`` is an int (see :mod:`hapnb.sim.cache`).
+        Reuse (and store) the batch's physics in the folder named by
+        ``HAPNB_SIM_CACHE`` when it is set, keyed by the drawn poses (see
+        :mod:`hapnb.sim.cache`); the sensor models and noise are applied on every call.
 
     Returns
     -------
@@ -665,23 +727,6 @@ def simulate_grasps(
     if not chosen_objects or not chosen_poses:
         raise ValueError("nothing to simulate: the object or pose list is empty")
 
-    folder = _cache.cache_dir() if cache and not isinstance(seed, np.random.Generator) else None
-    key = None
-    if folder is not None:
-        key = _cache.cache_key(
-            cat,
-            the_hand,
-            objects=[str(o.id) for o in chosen_objects],
-            poses=[p.id for p in chosen_poses],
-            repeats=int(repeats),
-            noise=noise,
-            seed=seed,
-            with_diagnostics=with_diagnostics,
-        )
-        hit = _cache.load(folder, key)
-        if hit is not None:
-            return hit
-
     rows = [(o, p, t) for o in chosen_objects for p in chosen_poses for t in range(int(repeats))]
     n = len(rows)
     # Randomness, in a fixed order, whatever the levels are.
@@ -692,43 +737,38 @@ def simulate_grasps(
     angle = np.array([p.angle for _, p, _ in rows]) + orient + jit_a
     shift = offset + jit_p
     height_index = np.array([p.height_index for _, p, _ in rows])
-
-    n_f = len(the_hand.fingers)
-    force = np.empty((n, the_hand.n_pads))
-    encoders = np.empty((n, n_f, 2))
-    diag: dict[str, np.ndarray] = {
-        "object_shift_mm": np.empty(n),
-        "object_yaw_deg": np.empty(n),
-        "penetration_mm": np.empty(n),
-        "indentation_mm": np.empty(n),
-        "contact_force_n": np.empty(n),
-        "standoff_mm": np.empty(n),
-    }
-    stops = np.empty((n, n_f), dtype=object)
-    touch = np.zeros((n, n_f), dtype=bool)
-    finger_speed = np.empty((n, n_f))
-    diag["object_speed"] = np.empty(n)
-    diag["duration_s"] = np.empty(n)
     obj_index = np.array([chosen_objects.index(o) for o, _, _ in rows])
-    for k, obj in enumerate(tqdm(chosen_objects, desc="grasps by object", disable=not progress)):
-        sel = np.flatnonzero(obj_index == k)
-        settled = settle_grasps(
-            cat, the_hand, obj.id, height_index[sel], angle[sel], shift[sel], n_threads=n_threads
+
+    # The physics of the batch is a pure function of the drawn poses: cached by them, so
+    # batches that differ only in their sensor or encoder noise share it.
+    folder = _cache.cache_dir() if cache else None
+    key = None
+    physics = None
+    if folder is not None:
+        key = _cache.cache_key(
+            cat,
+            the_hand,
+            objects=[str(o.id) for o in chosen_objects],
+            draws=_cache.array_digest(obj_index, height_index, angle, shift),
         )
-        force[sel] = settled.pad_force
-        encoders[sel, :, 0] = settled.proximal
-        encoders[sel, :, 1] = settled.spool
-        diag["object_shift_mm"][sel] = settled.object_shift_mm
-        diag["object_yaw_deg"][sel] = settled.object_yaw_deg
-        diag["penetration_mm"][sel] = settled.penetration_mm
-        diag["indentation_mm"][sel] = settled.indentation_mm
-        diag["contact_force_n"][sel] = settled.contact_force_n
-        diag["standoff_mm"][sel] = settled.standoff_mm
-        stops[sel] = settled.stops
-        touch[sel] = settled.touching
-        finger_speed[sel] = settled.finger_speed
-        diag["object_speed"][sel] = settled.object_speed
-        diag["duration_s"][sel] = settled.duration_s
+        physics = _cache.load(folder, key)
+    if physics is None:
+        physics = _settle_batch(
+            cat,
+            the_hand,
+            chosen_objects,
+            obj_index,
+            height_index,
+            angle,
+            shift,
+            n_threads,
+            progress,
+        )
+        if folder is not None and key is not None:
+            _cache.store(folder, key, physics)
+    force, encoders = physics["force"], physics["encoders"]
+    diag = dict(physics["diag"])
+    stops, touch, finger_speed = physics["stops"], physics["touch"], physics["finger_speed"]
 
     tactile_noise = rng.standard_normal(force.shape) * noise.sensor_noise
     encoder_noise = rng.standard_normal(encoders.shape) * noise.encoder_noise
@@ -766,6 +806,4 @@ def simulate_grasps(
             diag[f"{f.name}_touch"] = touch[:, k]
             diag[f"{f.name}_speed"] = finger_speed[:, k]
         result = (frame, pd.DataFrame(diag, index=frame.index))
-    if folder is not None and key is not None:
-        _cache.store(folder, key, result)
     return result

@@ -16,9 +16,8 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
-from tqdm.auto import tqdm
 
-from hapnb.strategies.evaluation import evaluate, exact_measure
+from hapnb.strategies.evaluation import evaluate, exact_measure, sweep_settings
 from hapnb.strategies.identifiers import EliminationIdentifier
 from hapnb.strategies.planning import ExactPolicy, RolloutPolicy
 from hapnb.strategies.policies import EIGPolicy, IGPolicy
@@ -71,12 +70,54 @@ def exact_grasps(labels: np.ndarray, policy: Policy) -> np.ndarray:
     return np.array([t.grasps for t in trials])
 
 
+def _family_rows(
+    family: str,
+    shape: tuple[int, int, int],
+    seed: int,
+    *,
+    n_tables: int,
+    policies: Mapping[str, Callable[[np.ndarray], Policy]],
+) -> list[dict[str, Any]]:
+    """The rows of :func:`random_table_ratios` for one family, its tables drawn from ``seed``."""
+    n_obj, n_pose, n_clu = shape
+    rng = np.random.default_rng(seed)
+    rows: list[dict[str, Any]] = []
+    for t in range(n_tables):
+        labels = rng.integers(0, n_clu, size=(n_obj, n_pose))
+        optimum = optimal_policy(labels).mean_grasps
+        for name, make in policies.items():
+            # The first decision of a fresh policy on the full set: the slowest one.
+            start = time.perf_counter()
+            make(labels).choose(
+                EliminationIdentifier(labels), np.ones(n_pose, bool), np.random.default_rng(0)
+            )
+            first = time.perf_counter() - start
+            start = time.perf_counter()
+            grasps = exact_grasps(labels, make(labels))
+            seconds = time.perf_counter() - start
+            rows.append(
+                {
+                    "family": family,
+                    "table": t,
+                    "policy": name,
+                    "mean_grasps": float(grasps.mean()),
+                    "optimum": optimum,
+                    "ratio": float(grasps.mean()) / optimum,
+                    "decisions": int(grasps.sum()),
+                    "seconds": seconds,
+                    "first_seconds": first,
+                }
+            )
+    return rows
+
+
 def random_table_ratios(
     families: Sequence[tuple[int, int, int]] = FAMILIES,
     *,
     n_tables: int,
     seed: int,
     policies: Mapping[str, Callable[[np.ndarray], Policy]] = POLICIES,
+    n_jobs: int = 1,
     progress: bool = True,
 ) -> pd.DataFrame:
     """Every policy on ``n_tables`` random tables of each family, beside the optimum.
@@ -87,12 +128,17 @@ def random_table_ratios(
     n_tables : int
         Tables per family.
     seed : int
-        Root seed; family k draws from ``SeedSequence(seed).spawn(len(families))[k]``.
+        Root seed; family k draws its tables from the k-th of
+        :func:`hapnb.seeds.child_seeds` (through
+        :func:`hapnb.strategies.evaluation.sweep_settings`).
     policies : mapping of name to constructor
         A fresh policy is built for each table (its memo starts empty, so the
         timing includes the planning).
+    n_jobs : int, default=1
+        joblib workers, one family per task. The ratios do not depend on it; the
+        times do (workers share the cores), so time with one.
     progress : bool, default=True
-        Progress bar over tables.
+        Progress bar over families.
 
     Returns
     -------
@@ -105,41 +151,20 @@ def random_table_ratios(
     """
     if n_tables < 1:
         raise ValueError(f"n_tables must be at least 1; got {n_tables}")
-    children = np.random.SeedSequence(seed).spawn(len(families))
-    rows: list[dict[str, Any]] = []
-    bar = tqdm(total=n_tables * len(families), desc="random tables", disable=not progress)
-    for (n_obj, n_pose, n_clu), child in zip(families, children, strict=True):
-        rng = np.random.default_rng(child)
-        family = f"{n_obj}x{n_pose}, {n_clu} clusters"
-        for t in range(n_tables):
-            labels = rng.integers(0, n_clu, size=(n_obj, n_pose))
-            optimum = optimal_policy(labels).mean_grasps
-            for name, make in policies.items():
-                # The first decision of a fresh policy on the full set: the slowest one.
-                start = time.perf_counter()
-                make(labels).choose(
-                    EliminationIdentifier(labels), np.ones(n_pose, bool), np.random.default_rng(0)
-                )
-                first = time.perf_counter() - start
-                start = time.perf_counter()
-                grasps = exact_grasps(labels, make(labels))
-                seconds = time.perf_counter() - start
-                rows.append(
-                    {
-                        "family": family,
-                        "table": t,
-                        "policy": name,
-                        "mean_grasps": float(grasps.mean()),
-                        "optimum": optimum,
-                        "ratio": float(grasps.mean()) / optimum,
-                        "decisions": int(grasps.sum()),
-                        "seconds": seconds,
-                        "first_seconds": first,
-                    }
-                )
-            bar.update()
-    bar.close()
-    return pd.DataFrame(rows)
+    named = [
+        (f"{n_obj}x{n_pose}, {n_clu} clusters", (n_obj, n_pose, n_clu))
+        for n_obj, n_pose, n_clu in families
+    ]
+    return sweep_settings(
+        _family_rows,
+        named,
+        seed,
+        desc="random table families",
+        n_jobs=n_jobs,
+        progress=progress,
+        n_tables=n_tables,
+        policies=policies,
+    )
 
 
 def summarise_ratios(frame: pd.DataFrame, *, timed: bool = True) -> pd.DataFrame:
