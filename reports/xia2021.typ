@@ -338,7 +338,7 @@ clusters erase differences such as the bump of object 10. The measurement model 
 grasp's count over the codes near it (a Gaussian kernel over the codebook's centres) and adds Perks'
 pseudo-count 1/K (#calc.round(cms.alpha_20, digits: 5)). The bandwidth is chosen on the practice grasps alone, by their
 leave-one-out log-likelihood (`select_smoothing`; at ±20°: #cms.bandwidth_20 times the median distance between
-neighbouring codes). The pseudo-count is a prior: chosen the same way, it ran to the floor of its grid (0.001) in 4
+neighbouring codes). The pseudo-count is a prior: chosen the same way (in an earlier run), it ran to the floor of its grid (0.001) in 4
 of the 6 settings, and at 2 kPa of sensor noise it did worse than the earlier model. The earlier
 model, a pseudo-count of 0.5 and no spread, stays in the table as "Bayes, Lidstone": at ±20° EIG with it
 reaches #pct(cms.lidstone_accuracy_20) with #r2(cms.lidstone_grasps_20) grasps

@@ -413,3 +413,13 @@ def test_describer_centres_are_classified_as_their_own_cluster():
     centres = d.centres()
     assert centres.shape == (6, len(d.feature_columns_))
     np.testing.assert_array_equal(d.kmeans_.predict(centres), np.argsort(d._label_map))
+
+
+def test_log_normalised_by_hand():
+    from hapnb.strategies.identifiers import log_normalised
+
+    got = log_normalised(np.log(np.array([[1.0, 3.0], [2.0, 2.0]])), axis=1)
+    np.testing.assert_allclose(np.exp(got), [[0.25, 0.75], [0.5, 0.5]])
+    # Far below the float range once exponentiated, still normalised; -inf stays -inf.
+    got = log_normalised(np.array([-1000.0, -1000.0 + np.log(3.0), -np.inf]))
+    np.testing.assert_allclose(np.exp(got), [0.25, 0.75, 0.0])

@@ -229,6 +229,11 @@ def evaluate_pair(
     }
 
 
+def _main_only(pair: tuple[str, str]) -> bool:
+    """Whether a pair runs only in the main settings (see :func:`sweep`'s ``main_in``)."""
+    return pair[0] == "rollout" or pair[1] == "Bayes, Lidstone"
+
+
 def _setting_task(
     name: str,
     noise: Noise,
@@ -241,12 +246,10 @@ def _setting_task(
     bank_seed: int,
     n_trials: int,
     strategies: Sequence[tuple[str, str]],
-    planning_in: Collection[str] | None,
+    main_in: Collection[str] | None,
 ) -> list[dict[str, Any]]:
     strategies = [
-        pair
-        for pair in strategies
-        if planning_in is None or pair[0] != "rollout" or name in planning_in
+        pair for pair in strategies if main_in is None or not _main_only(pair) or name in main_in
     ]
     setting = object_setting(
         name, describer, codebook, grasps, noise, bank_size=bank_size, seed=bank_seed
@@ -278,7 +281,7 @@ def sweep(
     n_trials: int,
     seed: int,
     strategies: Sequence[tuple[str, str]] = OBJECT_STRATEGIES,
-    planning_in: Collection[str] | None = None,
+    main_in: Collection[str] | None = None,
     n_jobs: int = 2,
     progress: bool = True,
 ) -> pd.DataFrame:
@@ -299,9 +302,10 @@ def sweep(
         setting's numbers do not depend on where the work runs).
     strategies : sequence of (policy, identifier)
         The pairs.
-    planning_in : collection of str, optional
-        Run the planning pairs (policy ``"rollout"``, the costliest) only in the
-        settings of these names; in every setting by default.
+    main_in : collection of str, optional
+        Run the planning pairs (policy ``"rollout"``, the costliest) and the
+        ``"Bayes, Lidstone"`` comparison only in the settings of these names; in
+        every setting by default.
     n_jobs : int, default=2
         joblib workers (the backend in force decides where they run).
     progress : bool, default=True
@@ -327,7 +331,7 @@ def sweep(
         bank_seed=bank_seed,
         n_trials=n_trials,
         strategies=strategies,
-        planning_in=planning_in,
+        main_in=main_in,
     )
 
 

@@ -15,11 +15,20 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.special import logsumexp
 
 from hapnb.strategies.protocols import Identifier
 
-__all__ = ["BayesIdentifier", "EliminationIdentifier", "Observing"]
+__all__ = ["BayesIdentifier", "EliminationIdentifier", "Observing", "log_normalised"]
+
+
+def log_normalised(log_p: np.ndarray, axis: int = -1) -> np.ndarray:
+    """``log_p`` shifted so that ``exp`` of it sums to 1 along ``axis`` (a log-sum-exp).
+
+    The largest entry is taken out before exponentiating, so nothing overflows;
+    ``-inf`` entries stay ``-inf``.
+    """
+    top = np.max(log_p, axis=axis, keepdims=True)
+    return log_p - (top + np.log(np.sum(np.exp(log_p - top), axis=axis, keepdims=True)))
 
 
 @dataclass
@@ -109,8 +118,7 @@ class BayesIdentifier:
         self.log_post = np.full(self.n_hypotheses, -np.log(self.n_hypotheses))
 
     def update(self, action: int, observation: int) -> None:
-        self.log_post = self.log_post + self._log_lik[action, :, observation]
-        self.log_post -= logsumexp(self.log_post)
+        self.log_post = log_normalised(self.log_post + self._log_lik[action, :, observation])
 
     def belief(self) -> np.ndarray:
         return np.exp(self.log_post)

@@ -42,9 +42,9 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
-from scipy.special import logsumexp
 
 from hapnb.strategies.gains import InformationGain, encode_labels
+from hapnb.strategies.identifiers import log_normalised
 from hapnb.strategies.policies import EIGPolicy, cost_table
 from hapnb.strategies.protocols import Identifier, Policy
 from hapnb.strategies.references import (
@@ -451,8 +451,9 @@ class SampledRolloutPolicy:
             cum = self._cum[action[active], keep[truths[active]]]  # (n_active, O)
             target = uniforms[active, step, None] * cum[:, -1:]
             obs = np.minimum((cum < target).sum(axis=1), cum.shape[1] - 1)
-            posts[active] += self._log_lik[action[active, None], keep[None, :], obs[:, None]]
-            posts[active] -= logsumexp(posts[active], axis=1, keepdims=True)
+            posts[active] = log_normalised(
+                posts[active] + self._log_lik[action[active, None], keep[None, :], obs[:, None]]
+            )
             done = (np.exp(posts[active]) @ member).max(axis=1) >= self.confidence
             if step == self.horizon - 1:
                 break
@@ -477,8 +478,7 @@ class SampledRolloutPolicy:
             # its 1 - confidence (22 of 23 objects just below prune x top hold up to 0.0022):
             # plan with every hypothesis left, not with one group, which has nothing to learn.
             keep = np.flatnonzero(post > 0)
-        log_post = np.log(post[keep])
-        log_post -= logsumexp(log_post)
+        log_post = log_normalised(np.log(post[keep]))
         kept = self._gain.restricted(keep)
         prev = np.array([-1 if self.last is None else self.last])
         gain = np.where(available, self._gains(np.exp(log_post)[None], kept, prev)[0], -np.inf)
