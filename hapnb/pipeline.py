@@ -576,6 +576,7 @@ def run_notebooks(
                 running[future] = (plan, started)
             if not running:
                 break
+            # Ctrl-C reaches the workers and their kernels too (one process group): they stop.
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for future in finished:
                 (run, _, _, _), started = running.pop(future)

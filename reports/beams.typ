@@ -257,13 +257,13 @@ planned noise. Hatched: the beam paper's method. Simulated data.])
 )
 
 #let eigb = cmb.filter(r => r.policy == "EIG" and r.identifier == "Bayes")
+#let bayes_stop = json("results/planning_vs_eig_beams.json")
 The beam paper's votes are the fastest when they are right; a wrong vote above τ ends a run. The Bayesian identifier
-with EIG answers only once its posterior reaches 99%, and within its budget of 10 glances it does not always get
-there: it leaves #eigb.map(r => pct(float(r.unidentified)) + " of the starts unidentified at the " + r.uncertainty + " noise").join(" and "),
-where its accuracy is #eigb.map(r => pct(float(r.accuracy))).join(" and "). The members that read alike from
-several angles (the precision grasps of I 50 and I 75 above) are where it runs out. The variance rule is a poor
-partner for the Bayesian identifier: it ignores what has already been observed, and it can return to shifts that
-no longer separate the candidates.
+with EIG answers only once its posterior reaches #pct(bayes_stop.confidence), within a budget of
+#bayes_stop.budget glances per attempt. Its accuracy is #eigb.map(r => pct(float(r.accuracy)) + " at the " + r.uncertainty + " noise").join(" and "),
+with #eigb.map(r => pct(float(r.unidentified))).join(" and ") of the starts left unidentified when the budget ran out.
+The variance rule is a poor partner for the Bayesian identifier: it ignores what has already been observed, and it
+can return to shifts that no longer separate the candidates.
 
 #figure(image("figures/comparison_beams_sweep.png", width: 100%), caption: [Where each strategy breaks as the
 gripper noise grows. Simulated data.])
@@ -289,7 +289,7 @@ divided by the optimum:
 )
 
 *On the beams, with uncertainty and with the cost of turning.* The sampled rollout plans with the Bayesian
-identifier in expected glances to 99%, with fewer scenarios and a shorter horizon than on the objects
+identifier in expected glances to #pct(pvb.confidence), with fewer scenarios and a shorter horizon than on the objects
 (`BEAM_ROLLOUT`, set for run time). The `/time` variants plan in expected time instead. EIG's gain is divided
 by the cost of the move, and the rollout sums the costs of its scenarios. The cost model is an assumption, set
 before any result was seen, since the beam paper gives no timings: #pvb.cost_model.seconds_per_glance s per

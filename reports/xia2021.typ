@@ -338,7 +338,8 @@ clusters erase differences such as the bump of object 10. The measurement model 
 grasp's count over the codes near it (a Gaussian kernel over the codebook's centres) and adds Perks'
 pseudo-count 1/K (#calc.round(cms.alpha_20, digits: 5)). The bandwidth is chosen on the practice grasps alone, by their
 leave-one-out log-likelihood (`select_smoothing`; at ±20°: #cms.bandwidth_20 times the median distance between
-neighbouring codes). The pseudo-count is a prior: chosen the same way (in an earlier run), it ran to the floor of its grid (0.001) in 4
+neighbouring codes; the grid of bandwidths was set around identifications run by hand at ±20° with bandwidths
+0.5–2.5, so it is not blind to results). The pseudo-count is a prior: chosen the same way (in an earlier run), it ran to the floor of its grid (0.001) in 4
 of the 6 settings, and at 2 kPa of sensor noise it did worse than the earlier model. The earlier
 model, a pseudo-count of 0.5 and no spread, stays in the table as "Bayes, Lidstone": at ±20° EIG with it
 reaches #pct(cms.lidstone_accuracy_20) with #r2(cms.lidstone_grasps_20) grasps
@@ -367,7 +368,9 @@ to a correct answer. EIG + Bayes reaches #pct(cms.bayes_eig_accuracy_20) (95% in
 #if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < cms.accuracy_goal [ (the interval's lower end lies below #pct(cms.accuracy_goal))]. At most half the grasps: #if cms.goal_half_grasps_met [met] else [not met].
 
 #figure(image("figures/comparison_objects_sweep.png", width: 100%), caption: [Where each strategy breaks as
-the orientation error grows. Simulated data.])
+the orientation error grows. Every setting's banks come from one seed (common random numbers: the same draws,
+scaled by each setting's levels), so neighbouring points are correlated. The planning pairs and "Bayes, Lidstone"
+run in the two main settings only (0° and ±20°), for run time. Simulated data.])
 #figure(image("figures/comparison_objects_noise.png", width: 100%), caption: [The same against the pressure
 sensors' noise, without orientation error. Simulated data.])
 

@@ -198,7 +198,10 @@ def _cli(*argv: str) -> Callable[[Path], Any]:
         original = pm.execute_notebook
         pm.execute_notebook = refuse
         try:
-            return pipeline.main(["--root", str(_project(tmp)), "--no-report", *argv])
+            # In this process (one job), where papermill is stubbed.
+            return pipeline.main(
+                ["--root", str(_project(tmp)), "--no-report", "--jobs", "1", *argv]
+            )
         finally:
             pm.execute_notebook = original
 

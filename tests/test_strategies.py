@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -412,7 +413,9 @@ def test_describer_centres_are_classified_as_their_own_cluster():
     d = GraspDescriber(n_clusters=6, progress=False).fit(grasps)
     centres = d.centres()
     assert centres.shape == (6, len(d.feature_columns_))
-    np.testing.assert_array_equal(d.kmeans_.predict(centres), np.argsort(d._label_map))
+    # Back in reading units, each centre is a grasp the describer puts in its own cluster.
+    as_grasps = pd.DataFrame(d.scaler_.inverse_transform(centres), columns=d.feature_columns_)
+    np.testing.assert_array_equal(d.predict(as_grasps), np.arange(6))
 
 
 def test_log_normalised_by_hand():

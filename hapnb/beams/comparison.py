@@ -45,11 +45,13 @@ from hapnb.sim import Noise, simulate_grasps
 from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import evaluate, summarise, sweep_settings
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier, Observing
-from hapnb.strategies.likelihood import Smoothing, learn_likelihood, select_smoothing
+from hapnb.strategies.likelihood import Smoothing, smoothed_likelihood
 from hapnb.strategies.planning import SampledRolloutPolicy, TurnCost
 from hapnb.strategies.policies import EIGPolicy, IGPolicy, RandomPolicy, StartAt, VariancePolicy
 
 __all__ = [
+    "BEAM_BUDGET",
+    "BEAM_CONFIDENCE",
     "BEAM_STRATEGIES",
     "TURN_COST",
     "BeamSetup",
@@ -73,6 +75,11 @@ BEAM_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("EIG/time", "Bayes"),
     ("rollout/time", "Bayes"),
 )
+
+#: Stopping level of the Bayesian identifier on the beams, and the glances an identification
+#: may take (each attempt) before it answers "unidentified".
+BEAM_CONFIDENCE = 0.99
+BEAM_BUDGET = 10
 
 #: The cost model of the beam gripper: an assumption, not from the beam paper (which
 #: reports no timings): 2 s to grasp, read and release, and 30 degrees per second of
@@ -160,11 +167,8 @@ def beam_setup(
     if (per_class != per_class[0]).any():
         raise ValueError("every class needs the same number of training grasps")
     codes = train_codes[np.argsort(train_class, kind="stable")].reshape(len(data.labels), 1, -1)
-    centres = codebook.centres()
-    smoothing = select_smoothing(codes, centres)
-    per_class_lik = learn_likelihood(  # (324, K)
-        codes, codebook.n_clusters_, smoothing.alpha, smoothing.spread(centres)
-    )[0]
+    learnt, smoothing = smoothed_likelihood(codes, codebook.centres())
+    per_class_lik = learnt[0]  # (324, K)
     likelihood = np.transpose(per_class_lik[problem.shifted], (1, 0, 2))  # (36, 324, K)
     bank = pd.concat(
         [
@@ -212,7 +216,7 @@ def _strategy(policy: str, identifier: str, s: BeamSetup, tau: float) -> tuple[A
         ident = Observing(EliminationIdentifier(s.table, groups=s.groups), s.bank_cluster)
     else:
         ident = Observing(
-            BayesIdentifier(s.likelihood, confidence=0.99, groups=s.groups), s.bank_code
+            BayesIdentifier(s.likelihood, confidence=BEAM_CONFIDENCE, groups=s.groups), s.bank_code
         )
     inner = {
         "variance": lambda: VariancePolicy(s.problem.expected, cyclic=True),
@@ -220,11 +224,15 @@ def _strategy(policy: str, identifier: str, s: BeamSetup, tau: float) -> tuple[A
         "EIG": lambda: EIGPolicy(s.likelihood),
         "IG": lambda: IGPolicy(s.table),
         "rollout": lambda: SampledRolloutPolicy(
-            s.likelihood, confidence=0.99, groups=s.groups, **BEAM_ROLLOUT
+            s.likelihood, confidence=BEAM_CONFIDENCE, groups=s.groups, **BEAM_ROLLOUT
         ),
         "EIG/time": lambda: EIGPolicy(s.likelihood, cost=TURN_COST),
         "rollout/time": lambda: SampledRolloutPolicy(
-            s.likelihood, confidence=0.99, groups=s.groups, cost=TURN_COST, **BEAM_ROLLOUT
+            s.likelihood,
+            confidence=BEAM_CONFIDENCE,
+            groups=s.groups,
+            cost=TURN_COST,
+            **BEAM_ROLLOUT,
         ),
     }[policy]()
     return ident, StartAt(inner, first=0)
@@ -248,7 +256,7 @@ def evaluate_beam_pair(
     seed: int | np.random.SeedSequence,
     *,
     tau: float = 0.15,
-    budget: int = 10,
+    budget: int = BEAM_BUDGET,
     max_attempts: int = 20,
     start_stride: int = 1,
 ) -> dict[str, Any]:

@@ -45,7 +45,7 @@ from hapnb.strategies.evaluation import (
     sweep_settings,
 )
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier
-from hapnb.strategies.likelihood import Smoothing, learn_likelihood, select_smoothing
+from hapnb.strategies.likelihood import Smoothing, learn_likelihood, smoothed_likelihood
 from hapnb.strategies.optimum_gap import exact_grasps
 from hapnb.strategies.planning import ExactPolicy, RolloutPolicy, SampledRolloutPolicy
 from hapnb.strategies.policies import EIGPolicy, IGPolicy, RandomPolicy, VariancePolicy
@@ -143,9 +143,7 @@ def object_setting(
     train = ClusterBank.simulate(describer, noise, bank_size, seed=train_seed, codebook=codebook)
     test = ClusterBank.simulate(describer, noise, bank_size, seed=test_seed, codebook=codebook)
     k = codebook.n_clusters_
-    centres = codebook.centres()
-    smoothing = select_smoothing(train.codes, centres)
-    likelihood = learn_likelihood(train.codes, k, smoothing.alpha, smoothing.spread(centres))
+    likelihood, smoothing = smoothed_likelihood(train.codes, codebook.centres())
     labels_likelihood = learn_likelihood(train.clusters, describer.n_clusters_, LIDSTONE_ALPHA)
     return ObjectSetting(
         name,

@@ -13,6 +13,7 @@ prior (Perks' 1 / K).
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,6 +27,7 @@ __all__ = [
     "leave_one_out_log_likelihood",
     "one_hot_likelihood",
     "select_smoothing",
+    "smoothed_likelihood",
 ]
 
 
@@ -221,9 +223,10 @@ class Smoothing:
 
 
 #: Bandwidths :func:`select_smoothing` tries (0 = no spread). The rule scores no
-#: identification, but its grid is not blind: it spans the values probed by hand on the
-#: simulated objects at +-20 degrees (identifications with bandwidths 0.5-2.5) before the
-#: rule was written.
+#: identification, but its grid is not blind: before the rule was written, identifications
+#: on the simulated objects at +-20 degrees (the headline setting) were run by hand with
+#: bandwidths 0.5, 0.7, 1.0, 1.5 and 2.5 (at 2.5 the accuracy fell), and the grid was set
+#: around them.
 BANDWIDTHS = (0.0, 0.3, 0.5, 0.7, 1.0, 1.5, 2.0)
 
 
@@ -269,4 +272,34 @@ def select_smoothing(
             rows.append({"bandwidth": bandwidth, "alpha": alpha, "loo_log_likelihood": score})
     scores = pd.DataFrame(rows)
     best = scores.iloc[int(np.argmax(scores["loo_log_likelihood"].to_numpy()))]
+    if len(bandwidths) > 1 and best["bandwidth"] == max(bandwidths) > 0:
+        warnings.warn(
+            f"select_smoothing chose the largest bandwidth tried ({best['bandwidth']:g}); "
+            "a larger one may fit better: widen the grid",
+            stacklevel=2,
+        )
     return Smoothing(float(best["bandwidth"]), float(best["alpha"]), scores)
+
+
+def smoothed_likelihood(
+    observations: np.ndarray, centres: npt.ArrayLike
+) -> tuple[np.ndarray, Smoothing]:
+    """:func:`learn_likelihood` with the spread and pseudo-count :func:`select_smoothing` picks.
+
+    Parameters
+    ----------
+    observations : ndarray of shape (n_objects, n_poses, n_repeats)
+        Training repeats (observation ids index ``centres``).
+    centres : array-like of shape (n_clusters, n_features)
+        Where each observation lies (a codebook's
+        :meth:`hapnb.strategies.descriptions.GraspDescriber.centres`).
+
+    Returns
+    -------
+    likelihood : ndarray of shape (n_poses, n_objects, n_clusters)
+    smoothing : Smoothing
+    """
+    x = np.asarray(centres, dtype=float)
+    smoothing = select_smoothing(observations, x)
+    spread = smoothing.spread(x)
+    return learn_likelihood(observations, len(x), smoothing.alpha, spread), smoothing

@@ -3,8 +3,9 @@
 Every policy runs through :func:`hapnb.strategies.loop.run` with hard elimination,
 once per object of a table; its average grasps are divided by the optimum of
 :func:`hapnb.strategies.references.optimal_policy`. Tables are drawn uniformly (each
-cell a cluster in ``0 .. n_clusters - 1``) from one child generator per
-family (``SeedSequence(seed).spawn``), so every policy sees the same tables.
+cell a cluster in ``0 .. n_clusters - 1``) from one generator per family, seeded by
+the family's :func:`hapnb.seeds.child_seeds` (one joblib task per family), so every
+policy sees the same tables.
 """
 
 from __future__ import annotations
