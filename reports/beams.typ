@@ -238,7 +238,7 @@ of the first glance, and actions are the cumulative AoA shifts. The identifiers 
 τ = #pct(pb.table2.tau) (with the carry-over rule above), Xia et al.'s hard elimination on the beams' own K-means
 descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt from the training grasps,
 smoothed as on the objects: each training grasp is spread over the codebook codes near it, by the bandwidth of highest
-leave-one-out log-likelihood (column `bandwidth`), and Perks' pseudo-count 1/K is added (it was a pseudo-count of 0.5).
+leave-one-out log-likelihood (column `bandwidth` of `results/comparison_beams.csv`), and Perks' pseudo-count 1/K is added (it was a pseudo-count of 0.5).
 The policies are the variance rule, EIG, Algorithm 1's IG and random. Every one of the #sg.n_pairs starts is run,
 with glances drawn from a bank of fresh simulated grasps (the same draws for every pair), at the calibrated
 noise and at the planned noise `BEAM_NOISE` (scale 1). Every pair is scored by the one evaluator of both studies

@@ -423,7 +423,9 @@ numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
     pct(c.accuracy), pct(c.against_accuracy), str(c.trials))).flatten(),
 )
 #let u20 = pvs.at("±20°")
+#let goal(u) = {
+  let good = u.accuracy >= calc.max(cms.accuracy_goal, u.against_accuracy)
+  if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if u.ratio < 1 and good { [met by the point estimate only: the interval reaches 1 or beyond] } else if u.ratio < 1 { [not met: fewer grasps, but the accuracy is below the goal] } else { [not met] }
+}
 At ±20° the goal (fewer grasps than EIG + Bayes at equal or better accuracy, at least #pct(cms.accuracy_goal)) is
-#if u20.ci_high < 1 and u20.accuracy >= calc.max(cms.accuracy_goal, u20.against_accuracy) [met: the whole interval lies below 1]
-else if u20.ratio < 1 and u20.accuracy >= calc.max(cms.accuracy_goal, u20.against_accuracy) [met by the point estimate only: the interval reaches 1 or beyond]
-else [not met]. Simulated data.
+#goal(u20). Without orientation error it is #goal(pvs.at("none")). Simulated data.
