@@ -590,3 +590,19 @@ def test_the_physics_cache_is_shared_by_batches_that_differ_only_in_sensor_noise
     stored = sorted(tmp_path.glob("*.pkl"))
     assert len(stored) == 2
     assert all(path.stat().st_mode & 0o044 == 0o044 for path in stored)  # readable by others
+
+
+def test_the_cache_key_names_the_engine_and_contourpy_versions(monkeypatch):
+    import contourpy
+    import mujoco
+
+    from hapnb.sim import cache as sim_cache
+    from hapnb.sim import get_hand
+
+    cat, hand = load_catalogue("xia2021-objects"), get_hand("reflex-takktile")
+    key = sim_cache.cache_key(cat, hand, draws="x")
+    monkeypatch.setattr(contourpy, "__version__", "0.0.1")
+    assert sim_cache.cache_key(cat, hand, draws="x") != key
+    monkeypatch.undo()
+    monkeypatch.setattr(mujoco, "__version__", "0.0.1")
+    assert sim_cache.cache_key(cat, hand, draws="x") != key

@@ -3,7 +3,8 @@
 The physics of a batch of grasps (every grasp's settled pad forces, encoder angles and
 diagnostics, before any sensor or encoder noise) is a pure function of the catalogue (its
 poses, sections and materials), the hand (its parameters), each grasp's object, height and
-drawn approach angle and offset, the simulator's own source code and the MuJoCo version.
+drawn approach angle and offset, the simulator's own source code, and the versions of
+MuJoCo and of contourpy (which turns the catalogue's sections into polygons).
 :func:`cache_key` hashes all of them (the drawn values through :func:`array_digest`);
 :func:`load` and :func:`store` read and write one pickle per key in a cache folder.
 :func:`hapnb.sim.simulate_grasps` uses the folder named by the environment variable
@@ -26,6 +27,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+import contourpy
 import mujoco
 import numpy as np
 
@@ -96,6 +98,7 @@ def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
         "catalogue": _describe(catalogue),
         "hand": repr(hand),
         "mujoco": mujoco.__version__,
+        "contourpy": contourpy.__version__,  # the catalogue's sections are contoured with it
         "source": _source_digest(),
         **{k: (asdict(v) if isinstance(v, Noise) else v) for k, v in inputs.items()},
     }
