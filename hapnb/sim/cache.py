@@ -33,7 +33,6 @@ import numpy as np
 
 from .catalogue import CATALOGUES, Catalogue
 from .hands import Hand
-from .noise import Noise
 
 __all__ = ["ENV_VAR", "array_digest", "cache_dir", "cache_key", "load", "store"]
 
@@ -92,7 +91,7 @@ def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
     hand : Hand
         The hand.
     **inputs
-        The rest of the inputs (JSON-serialisable, or a :class:`Noise`).
+        The rest of the inputs (JSON-serialisable).
     """
     payload = {
         "catalogue": _describe(catalogue),
@@ -100,7 +99,7 @@ def cache_key(catalogue: Catalogue, hand: Hand, **inputs: Any) -> str:
         "mujoco": mujoco.__version__,
         "contourpy": contourpy.__version__,  # the catalogue's sections are contoured with it
         "source": _source_digest(),
-        **{k: (asdict(v) if isinstance(v, Noise) else v) for k, v in inputs.items()},
+        **inputs,
     }
     text = json.dumps(payload, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()

@@ -159,9 +159,9 @@ def kernel_spread(centres: npt.ArrayLike, bandwidth: float) -> np.ndarray:
         raise ValueError(f"centres must be an (n_clusters >= 2, n_features) array; got {x.shape}")
     if not bandwidth >= 0:
         raise ValueError(f"bandwidth must be >= 0; got {bandwidth!r}")
-    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
     if bandwidth == 0:
         return np.eye(len(x))
+    d2 = ((x[:, None, :] - x[None, :, :]) ** 2).sum(axis=-1)
     nearest = np.sqrt(np.sort(d2, axis=1)[:, 1])
     scale = float(np.median(nearest))
     if not scale > 0:

@@ -20,21 +20,23 @@ TIE_TOLERANCE = 1e-12
 def tied_best(scores: npt.ArrayLike, tol: float = TIE_TOLERANCE) -> np.ndarray:
     """Mask of the scores within ``tol`` of the largest (``-inf`` marks the excluded).
 
+    Non-finite scores (``-inf``, ``inf``, NaN) are never tied. A 2-D array is taken row by
+    row: each row against its own largest score.
+
     Parameters
     ----------
-    scores : array-like of float
+    scores : array-like of float, shape (n,) or (m, n)
     tol : float, default=1e-12
 
     Returns
     -------
-    ndarray of bool
-        All False when no score is finite.
+    ndarray of bool, the shape of ``scores``
+        All False (in a row) when no score (of the row) is finite.
     """
     s = np.asarray(scores, dtype=float)
     finite = np.isfinite(s)
-    if not finite.any():
-        return np.zeros(s.shape, dtype=bool)
-    return finite & (s >= s[finite].max() - tol)
+    best = np.max(np.where(finite, s, -np.inf), axis=-1, keepdims=True, initial=-np.inf)
+    return finite & (s >= best - tol)
 
 
 def first_best(
@@ -106,8 +108,5 @@ def first_best_rows(scores: npt.ArrayLike, *, tol: float = TIE_TOLERANCE) -> np.
     >>> first_best_rows([[0.5, 1.0, 1.0 - 1e-15], [np.inf, 0.2, 0.3], [-np.inf, np.nan, -np.inf]])
     array([ 1,  2, -1])
     """
-    s = np.asarray(scores, dtype=float)
-    s = np.where(np.isfinite(s), s, -np.inf)
-    best = s.max(axis=1, keepdims=True)
-    tied = np.isfinite(s) & (s >= best - tol)
+    tied = tied_best(np.atleast_2d(scores), tol)
     return np.where(tied.any(axis=1), np.argmax(tied, axis=1), -1)
