@@ -564,29 +564,30 @@ def test_the_physics_cache_is_shared_by_batches_that_differ_only_in_sensor_noise
     from hapnb.sim import cache as sim_cache
     from hapnb.sim import simulate as sim_module
 
-    calls = []
+    calls = []  # the object of every grasp settled, whichever thread settled it
     settle = sim_module.settle_grasps
 
     def counting(*args, **kwargs):
-        calls.append(args[2])
+        calls.extend([args[2]] * len(args[3]))
         return settle(*args, **kwargs)
 
     monkeypatch.setattr(sim_module, "settle_grasps", counting)
     monkeypatch.delenv(sim_cache.ENV_VAR, raising=False)
     batch = {"objects": [11, 12], "poses": [1, 5], "repeats": 2, "seed": 4}
+    one_batch = [11] * 4 + [12] * 4
     quiet = Noise(orientation_error=10.0, sensor_noise=0.5)
     loud = Noise(orientation_error=10.0, sensor_noise=3.0)
     fresh = simulate_grasps("xia2021-objects", "reflex-takktile", noise=loud, **batch)
-    assert calls == [11, 12]
+    assert sorted(calls) == one_batch
     monkeypatch.setenv(sim_cache.ENV_VAR, str(tmp_path))
     simulate_grasps("xia2021-objects", "reflex-takktile", noise=quiet, **batch)
-    assert calls == [11, 12, 11, 12]  # a new physics: simulated and stored
+    assert sorted(calls) == sorted(2 * one_batch)  # a new physics: simulated and stored
     cached = simulate_grasps("xia2021-objects", "reflex-takktile", noise=loud, **batch)
-    assert calls == [11, 12, 11, 12]  # the same draws: read back, only the noise applied
+    assert sorted(calls) == sorted(2 * one_batch)  # the same draws: read back, noise applied
     pd.testing.assert_frame_equal(cached, fresh)
     other = Noise(orientation_error=20.0, sensor_noise=3.0)
     simulate_grasps("xia2021-objects", "reflex-takktile", noise=other, **batch)
-    assert calls[4:] == [11, 12]  # other angles: simulated again
+    assert sorted(calls[16:]) == one_batch  # other angles: simulated again
     stored = sorted(tmp_path.glob("*.pkl"))
     assert len(stored) == 2
     assert all(path.stat().st_mode & 0o044 == 0o044 for path in stored)  # readable by others

@@ -139,13 +139,13 @@ def settled_views(
             side.append((kind, side_hull, g))
         if kind == "object" and pts[:, 2].min() <= 0 <= pts[:, 2].max() and top_hull is not None:
             top_object.append(top_hull)
-    for i, site in enumerate(settled.scene.pad_sites):
-        half = model.site_size[site]
-        local = (
-            np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-0.5, 0.5) for sz in (-1, 1)])
-            * half
-        )
-        pts = to_hand((data.site_xpos[site] + local @ data.site_xmat[site].reshape(3, 3).T) / _MM)
+    scene = settled.scene
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    for i, body in enumerate(scene.pad_body):
+        rotation = data.xmat[body].reshape(3, 3)
+        # The pad's footprint on the link's inner face, drawn 1 mm either side of it.
+        local = scene.pad_pos[i] + corners * scene.pad_half[i] * [1.0, 0.5, 1.0]
+        pts = to_hand((data.xpos[body] + local @ rotation.T) / _MM)
         for key, cols in (("top", [0, 1]), ("side", [0, 2])):
             hull = _hull(pts[:, cols])
             if hull is not None:
@@ -160,7 +160,6 @@ def settled_views(
         "top_object": top_object,
         "pad_force": settled.pad_force[0],
         "contacts": contacts,
-        "pad_sites": settled.scene.pad_sites,
     }
 
 

@@ -154,8 +154,13 @@ class Scene:
         Per finger: the qpos and the qvel addresses of all its joints.
     hand_geoms, object_geoms : ndarray of int
         Geom ids of the hand and of the object.
-    pad_sites : ndarray of int
-        Site id of each pad's sensor, in pad order.
+    pad_body : ndarray of int, shape (n_pads,)
+        The link body that carries each pad, in pad order.
+    pad_pos, pad_half : ndarray of shape (n_pads, 3)
+        Each pad's centre on its link's inner face and its half-sizes, in the link's
+        frame, m (the pad's footprint, reaching 2 mm either side of the surface). Pads are
+        not sites of the model: MuJoCo would compute every site's pose at every step, and
+        only the drawings need them.
     mocap_id : int
         The mount's mocap index.
     geom_radius_mm, geom_contact_kpa : ndarray of float, shape (ngeom,)
@@ -177,7 +182,9 @@ class Scene:
     joint_dof: tuple[np.ndarray, ...]
     hand_geoms: np.ndarray
     object_geoms: np.ndarray
-    pad_sites: np.ndarray
+    pad_body: np.ndarray
+    pad_pos: np.ndarray
+    pad_half: np.ndarray
     mocap_id: int
     geom_radius_mm: np.ndarray
     geom_contact_kpa: np.ndarray
@@ -288,16 +295,6 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
                 mass=hand.link_mass,
                 rgba=[0.3, 0.3, 0.35, 1],
             )
-            face = -f.side * (half_t + pad_t)
-            for i, centre in enumerate(link.sensors):
-                # A sensor reads the contacts whose point lies in its site: the pad's
-                # footprint on the inner face, reaching 2 mm either side of the surface.
-                body.add_site(
-                    name=f"{f.name}_l{j}_site{i}",
-                    type=mujoco.mjtGeom.mjGEOM_BOX,
-                    size=[hand.pad_length / 2 * _MM, 0.002, half_w * 1.05],
-                    pos=[centre * _MM, face, 0],
-                )
             if j == len(f.links) - 1:  # a rounded tip
                 body.add_geom(
                     name=f"{f.name}_tip",
@@ -353,14 +350,14 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     for name, (radius, kpa) in shape.items():
         geom_radius[model.geom(name).id] = radius
         geom_kpa[model.geom(name).id] = kpa
-    pad_sites = np.array(
-        [
-            model.site(f"{f.name}_l{j}_site{i}").id
-            for f in hand.fingers
-            for j, link in enumerate(f.links)
-            for i in range(len(link.sensors))
-        ]
-    )
+    pad_body, pad_pos, pad_half = [], [], []
+    for f in hand.fingers:
+        face = -f.side * (hand.thickness / 2 + hand.pad_thickness) * _MM
+        for j, link in enumerate(f.links):
+            for centre in link.sensors:
+                pad_body.append(model.body(f"{f.name}_l{j}").id)
+                pad_pos.append([centre * _MM, face, 0.0])
+                pad_half.append([hand.pad_length / 2 * _MM, 0.002, hand.width / 2 * _MM * 1.05])
     body = model.body("object").id
     geom_body = model.geom_bodyid
     object_geoms = np.flatnonzero(geom_body == body)
@@ -392,7 +389,9 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         ),
         hand_geoms=hand_geoms,
         object_geoms=object_geoms,
-        pad_sites=pad_sites,
+        pad_body=np.array(pad_body, dtype=int),
+        pad_pos=np.array(pad_pos).reshape(-1, 3),
+        pad_half=np.array(pad_half).reshape(-1, 3),
         mocap_id=int(model.body_mocapid[model.body("mount").id]),
         geom_radius_mm=geom_radius,
         geom_contact_kpa=geom_kpa,

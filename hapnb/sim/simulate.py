@@ -5,8 +5,9 @@ hand's mount is placed for the pose (height, approach angle, this grasp's
 orientation error, offset and jitter), the tendon servos are ramped from the
 open to the closed pose, and the state is read once the grasp has settled (its
 fingers and the object still, see :data:`SETTLE_SPEED`) or its longest hold is
-over. All grasps of one object run together in :func:`mujoco.rollout.rollout`, on
-threads, in chunks of simulated time between which the settled grasps are set aside.
+over. The grasps of one object run together in :func:`mujoco.rollout.rollout`, in chunks
+of simulated time between which the settled grasps are set aside; threads run the
+objects' grasps side by side, each in its own rollout (:func:`_settle_batch`).
 
 The output follows :mod:`hapnb.io.schema`: one row per grasp, columns ``object``,
 ``pose``, ``height``, ``angle``, ``trial`` and one column per sensor of the
@@ -25,6 +26,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import Any
 
@@ -578,6 +580,21 @@ def settle_grasps(
     )
 
 
+def _units(obj_index: np.ndarray, n_objects: int, threads: int) -> list[tuple[int, np.ndarray]]:
+    """Split a batch into work units: (object, its grasps' rows), at most ``threads`` per object.
+
+    Every grasp's physics depends on its own state only (see :func:`_roll_until_settled`),
+    so how the grasps are split does not change any result; splitting each object into as
+    many parts as there are threads keeps every thread busy up to the batch's end.
+    """
+    units = []
+    for k in range(n_objects):
+        sel = np.flatnonzero(obj_index == k)
+        if len(sel):
+            units.extend((k, part) for part in np.array_split(sel, min(threads, len(sel))))
+    return units
+
+
 def _settle_batch(
     cat: Catalogue,
     hand: Hand,
@@ -589,7 +606,12 @@ def _settle_batch(
     n_threads: int | None,
     progress: bool,
 ) -> dict[str, Any]:
-    """Settle every grasp of a batch, object by object: the noise-free pad forces and encoders.
+    """Settle every grasp of a batch: the noise-free pad forces and encoders.
+
+    The batch is cut into work units of one object's grasps (:func:`_units`), and each
+    thread runs whole units, one rollout thread each: MuJoCo releases the GIL while it
+    steps, so one thread's Python (reading a settled state) overlaps another's physics,
+    and no thread waits for the others between chunks of simulated time.
 
     Returns
     -------
@@ -616,19 +638,39 @@ def _settle_batch(
     stops = np.empty((n, n_f), dtype=object)
     touch = np.zeros((n, n_f), dtype=bool)
     finger_speed = np.empty((n, n_f))
-    for k, obj in enumerate(tqdm(chosen_objects, desc="grasps by object", disable=not progress)):
-        sel = np.flatnonzero(obj_index == k)
+    threads = n_threads or _n_threads()
+    units = _units(obj_index, len(chosen_objects), threads)
+    # Scenes are compiled once, here, so that no two threads build the same one.
+    for obj in chosen_objects:
+        build_scene(cat, obj.id, hand)
+
+    def run(unit: tuple[int, np.ndarray]) -> tuple[np.ndarray, SettledGrasp]:
+        k, sel = unit
         settled = settle_grasps(
-            cat, hand, obj.id, height_index[sel], angle[sel], shift[sel], n_threads=n_threads
+            cat,
+            hand,
+            chosen_objects[k].id,
+            height_index[sel],
+            angle[sel],
+            shift[sel],
+            n_threads=1,
         )
-        force[sel] = settled.pad_force
-        encoders[sel, :, 0] = settled.proximal
-        encoders[sel, :, 1] = settled.spool
-        for name in names:
-            diag[name][sel] = getattr(settled, name)
-        stops[sel] = settled.stops
-        touch[sel] = settled.touching
-        finger_speed[sel] = settled.finger_speed
+        return sel, settled
+
+    with (
+        ThreadPoolExecutor(max_workers=threads) as pool,
+        tqdm(total=n, desc="grasps", disable=not progress) as bar,
+    ):
+        for sel, settled in pool.map(run, units):
+            force[sel] = settled.pad_force
+            encoders[sel, :, 0] = settled.proximal
+            encoders[sel, :, 1] = settled.spool
+            for name in names:
+                diag[name][sel] = getattr(settled, name)
+            stops[sel] = settled.stops
+            touch[sel] = settled.touching
+            finger_speed[sel] = settled.finger_speed
+            bar.update(len(sel))
     return {
         "force": force,
         "encoders": encoders,
