@@ -607,3 +607,39 @@ def test_the_cache_key_names_the_engine_and_contourpy_versions(monkeypatch):
     monkeypatch.undo()
     monkeypatch.setattr(mujoco, "__version__", "0.0.1")
     assert sim_cache.cache_key(cat, hand, draws="x") != key
+
+
+@pytest.mark.parametrize("hand_name", ["reflex-takktile", "soft-gripper"])
+def test_explicit_damping_is_used_only_where_an_euler_step_keeps_it_stable(hand_name):
+    # An explicit Euler step of joint damping b is stable while dt * b / lambda < 2, lambda
+    # the smallest eigenvalue of a finger's joint inertia matrix; it must hold with a margin
+    # of 2 over a grid of each finger's range of motion wherever the hand turns MuJoCo's
+    # implicit damping off.
+    import math
+
+    import mujoco
+
+    from hapnb.sim import get_hand
+    from hapnb.sim.scene import build_scene
+
+    hand = get_hand(hand_name)
+    catalogue = load_catalogue("xia2021-objects" if hand.encoders else "beams-table1")
+    scene = build_scene(catalogue, catalogue.object_ids[0], hand)
+    model = scene.model
+    assert bool(model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP) == (
+        not hand.implicit_damping
+    )
+    data = mujoco.MjData(model)
+    worst = 0.0
+    full = np.zeros((model.nv, model.nv))
+    for finger, dofs, qpos in zip(hand.fingers, scene.joint_dof, scene.joint_qpos, strict=True):
+        grids = [np.radians(np.linspace(*link.range_deg, 5)) for link in finger.links]
+        for angles in zip(*(g.ravel() for g in np.meshgrid(*grids)), strict=True):
+            data.qpos[qpos] = angles
+            mujoco.mj_forward(model, data)
+            mujoco.mj_fullM(model, data, full)
+            smallest = np.linalg.eigvalsh(full[np.ix_(dofs, dofs)]).min()
+            worst = max(worst, model.opt.timestep * hand.damping / smallest)
+    print(f"{hand_name}: largest dt * b / lambda = {worst:.3f} (explicit bound 2)")
+    if not hand.implicit_damping:
+        assert worst < 1.0 and math.isfinite(worst)

@@ -123,6 +123,12 @@ class Hand:
     armature : float, default=1e-5
         Inertia added to every finger joint, kg m^2: the drive's rotor and gearing as
         the joint feels them (MuJoCo's ``armature``).
+    implicit_damping : bool, default=True
+        Whether MuJoCo's Euler step integrates the joint damping implicitly (its default,
+        ``mjDSBL_EULERDAMP`` off). An explicit step is stable while ``timestep x damping /
+        lambda < 2``, lambda the smallest eigenvalue of a finger's joint inertia matrix
+        (``tests/test_sim.py`` checks it over the hand's range of motion); where the
+        damping is that light, an explicit step saves a factorisation per step.
     """
 
     name: str
@@ -144,6 +150,7 @@ class Hand:
     encoders: bool
     spread: float = 3.0
     armature: float = 1e-5
+    implicit_damping: bool = True
 
     @property
     def sensor_columns(self) -> list[str]:
@@ -225,6 +232,9 @@ def reflex_takktile() -> Hand:
         sensor_kind="takktile",
         encoders=True,
         spread=3.0,
+        # timestep x damping / lambda is at most 0.47 over the fingers' range of motion,
+        # four times inside an explicit step's bound of 2.
+        implicit_damping=False,
     )
 
 

@@ -328,6 +328,8 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     spec.option.noslip_iterations = 0
     spec.option.impratio = IMPRATIO
+    if not hand.implicit_damping:
+        spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
     # Multi-point convex collision stays on (MuJoCo's default): a flat link face on a
     # cylinder's side or on a prism's face touches along a line or over an area, and a
     # single contact point would sit at one end of it or the other (a bistable contact
