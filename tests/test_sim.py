@@ -642,4 +642,5 @@ def test_explicit_damping_is_used_only_where_an_euler_step_keeps_it_stable(hand_
             worst = max(worst, model.opt.timestep * hand.damping / smallest)
     print(f"{hand_name}: largest dt * b / lambda = {worst:.3f} (explicit bound 2)")
     if not hand.implicit_damping:
-        assert worst < 1.0 and math.isfinite(worst)
+        assert math.isfinite(worst)
+        assert worst < 1.0

@@ -426,3 +426,80 @@ def test_log_normalised_by_hand():
     # Far below the float range once exponentiated, still normalised; -inf stays -inf.
     got = log_normalised(np.array([-1000.0, -1000.0 + np.log(3.0), -np.inf]))
     np.testing.assert_allclose(np.exp(got), [0.25, 0.75, 0.0])
+
+
+# --- BankDraws: no bank grasp drawn twice in one attempt -------------------------------
+
+
+def test_bank_draws_never_repeat_a_grasp_within_an_attempt_until_the_pool_is_spent():
+    from hapnb.strategies.evaluation import BankDraws
+
+    pools = [np.array([10, 11, 12, 13]), np.array([20, 21])]
+    draws = BankDraws(pools, lambda truth, action: action, np.random.default_rng(3))
+    first_round = [draws(0, 0) for _ in range(4)]
+    assert sorted(first_round) == [10, 11, 12, 13]
+    second_round = [draws(0, 0) for _ in range(4)]  # spent: a new round of all four
+    assert sorted(second_round) == [10, 11, 12, 13]
+    assert sorted([draws(5, 1), draws(7, 1)]) == [20, 21]  # the pool, whatever the truth
+
+
+def test_bank_draws_first_draw_of_a_pool_is_a_draw_with_replacement():
+    # The same single rng.integers(n) call as pool[rng.integers(n)], so runs that draw each
+    # pool at most once per attempt (hard elimination) see the same grasps as before.
+    from hapnb.strategies.evaluation import BankDraws
+
+    pool = np.arange(100, 125)
+    draws = BankDraws([pool], lambda truth, action: 0, np.random.default_rng(8))
+    reference = np.random.default_rng(8)
+    for _ in range(20):
+        draws.reset()
+        assert draws(0, 0) == pool[reference.integers(25)]
+
+
+def test_the_loop_starts_every_attempt_with_fresh_bank_draws():
+    from hapnb.strategies.evaluation import BankDraws
+
+    class TwoGrasps:
+        allows_repeats = True
+
+        def reset(self):
+            self.seen = []
+
+        def update(self, action, observation):
+            self.seen.append(observation)
+
+        def finished(self):
+            return False
+
+        def answer(self):
+            return None
+
+    class AlwaysZero:
+        def reset(self):
+            pass
+
+        def observe(self, action, observation):
+            pass
+
+        def choose(self, identifier, available, rng):
+            return 0
+
+    pool = np.array([0, 1, 2, 3])
+    rng = np.random.default_rng(0)
+    draws = BankDraws([pool], lambda truth, action: 0, rng)
+    overlaps = 0
+    for _ in range(200):
+        one = run(TwoGrasps(), AlwaysZero(), draws, 0, rng, n_actions=1, budget=2)
+        two = run(TwoGrasps(), AlwaysZero(), draws, 0, rng, n_actions=1, budget=2)
+        assert len(set(one.observations)) == 2
+        assert len(set(two.observations)) == 2
+        overlaps += bool(set(one.observations) & set(two.observations))
+    # Without the reset the second attempt could only draw the first one's two leftovers.
+    assert overlaps > 100  # 5/6 of pairs of 2-subsets of 4 overlap
+
+
+def test_bank_draws_refuse_an_empty_pool():
+    from hapnb.strategies.evaluation import BankDraws
+
+    with pytest.raises(ValueError, match="pool 1 must be a non-empty"):
+        BankDraws([np.array([1]), np.array([])], lambda t, a: 0, np.random.default_rng(0))

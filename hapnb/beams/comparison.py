@@ -7,8 +7,8 @@ glance, so hypothesis (beam, theta0) predicts the readings of class
 start). Symmetric repeats form one answer group.
 
 Measurements are grasps drawn from a *glance bank* of fresh simulated grasps
-of every class (the same draws for every pair); each identifier reads a
-grasp through its own model:
+of every class (the same draws for every pair, none twice in one attempt); each
+identifier reads a grasp through its own model:
 
 * ``votes``: the beam paper's rule (forest votes above tau, candidates carried
   over the rotation; :class:`VotesIdentifier`);
@@ -30,7 +30,6 @@ Every row also reports ``mean_seconds``: the time to a correct answer under
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -43,7 +42,7 @@ from hapnb.beams.method import BeamProblem, VotesIdentifier, paper_strategy
 from hapnb.seeds import child_seeds
 from hapnb.sim import Noise, simulate_grasps
 from hapnb.strategies.descriptions import GraspDescriber
-from hapnb.strategies.evaluation import evaluate, summarise, sweep_settings
+from hapnb.strategies.evaluation import BankDraws, evaluate, summarise, sweep_settings
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier, Observing
 from hapnb.strategies.likelihood import Smoothing, smoothed_likelihood
 from hapnb.strategies.planning import SampledRolloutPolicy, TurnCost
@@ -238,14 +237,12 @@ def _strategy(policy: str, identifier: str, s: BeamSetup, tau: float) -> tuple[A
     return ident, StartAt(inner, first=0)
 
 
-def bank_measure(s: BeamSetup, rng: np.random.Generator) -> Callable[[int, int], int]:
-    """A glance of hypothesis h after shift a: a random bank grasp of the class it shows."""
+def bank_measure(s: BeamSetup, rng: np.random.Generator) -> BankDraws:
+    """A glance of hypothesis h after shift a: a bank grasp of the class it shows.
 
-    def measure(h: int, action: int) -> int:
-        rows = s.rows_of_class[s.problem.shifted[h, action]]
-        return int(rows[rng.integers(rows.size)])
-
-    return measure
+    Within one attempt no bank grasp is drawn twice (:class:`BankDraws`).
+    """
+    return BankDraws(s.rows_of_class, lambda h, action: s.problem.shifted[h, action], rng)
 
 
 def evaluate_beam_pair(

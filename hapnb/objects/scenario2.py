@@ -10,10 +10,11 @@ the fitted descriptions, exactly as Scenario 1 does.
 To keep thousands of identification runs fast, the noisy grasps are drawn
 from a :class:`ClusterBank`: for every (object, pose), ``n`` independent
 noisy grasps are simulated in one batch and classified once; a measurement
-draws one of them uniformly at random (with replacement) with the caller's
-generator. With ``n`` in the hundreds this is indistinguishable from
-simulating a fresh grasp each time, and it is exact for the bank's own
-empirical distribution.
+draws one of them uniformly at random with the caller's generator, never the
+same grasp twice within one identification
+(:class:`hapnb.strategies.evaluation.BankDraws`): a grasp of an identification
+is a new one, as on the robot. Each attempt's draws are then an independent
+sample of fresh grasps; across attempts they share the bank.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from hapnb.sim import Noise, load_catalogue, simulate_grasps
 from hapnb.stats import wilson_interval
 from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import (
-    Measure,
+    BankDraws,
     accuracy_evaluation,
     efficiency_evaluation,
 )
@@ -103,20 +104,19 @@ class ClusterBank:
         codes = None if codebook is None else codebook.predict(grasps).reshape(shape)
         return cls(labels, objects, poses, codes)
 
-    def measure(self, rng: np.random.Generator, *, codes: bool = False) -> Measure:
+    def measure(self, rng: np.random.Generator, *, codes: bool = False) -> BankDraws:
         """A measurement ``(object row, pose column) -> cluster`` drawing from the bank.
 
+        Within one attempt no grasp of the bank is drawn twice (:class:`BankDraws`).
         With ``codes=True`` it returns the finer codebook's code of the drawn grasp.
         """
         table = self.codes if codes else self.clusters
         if table is None:
             raise ValueError("this bank was simulated without a codebook")
-        n = table.shape[2]
-
-        def measure(obj: int, pose: int) -> int:
-            return int(table[obj, pose, rng.integers(n)])
-
-        return measure
+        n_poses = table.shape[1]
+        return BankDraws(
+            list(table.reshape(-1, table.shape[2])), lambda obj, pose: obj * n_poses + pose, rng
+        )
 
     def agreement(self, descriptions: pd.DataFrame) -> pd.DataFrame:
         """Share of the bank's grasps that land in the described cluster, per (object, pose)."""

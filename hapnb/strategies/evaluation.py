@@ -55,6 +55,7 @@ from hapnb.strategies.loop import Run, run
 from hapnb.strategies.protocols import Identifier, Policy
 
 __all__ = [
+    "BankDraws",
     "Measure",
     "Trial",
     "accuracy_evaluation",
@@ -353,6 +354,65 @@ def exact_measure(labels: npt.ArrayLike) -> Measure:
         return value.item() if hasattr(value, "item") else value
 
     return measure
+
+
+class BankDraws:
+    """A measurement that draws recorded grasps from a bank, never one twice in an attempt.
+
+    A bank holds several grasps of each thing a hand can be shown (an object at a pose,
+    a beam at an AoA). One identification grasps afresh every time, so within one
+    attempt a grasp of the bank is drawn at most once, until every grasp of its pool has
+    been drawn (they are then drawn again, as a new round): a grasp read twice would be
+    counted as two independent measurements by an identifier that allows repeats, and
+    make it surer than its evidence. :func:`hapnb.strategies.loop.run` calls
+    :meth:`reset` at the start of every attempt.
+
+    Each draw is uniform over the grasps of its pool not yet drawn in the attempt, with one
+    ``rng.integers`` call; a pool's first draw in an attempt is therefore the same as a
+    draw with replacement from the whole pool.
+
+    Parameters
+    ----------
+    pools : sequence of ndarray
+        ``pools[k]``: the observations (clusters, codes, bank rows) of pool k's grasps.
+    pool_of : callable
+        ``pool_of(truth, action) -> k``: the pool that the truth shows after the action.
+    rng : numpy.random.Generator
+        The stream of the draws.
+
+    Examples
+    --------
+    >>> draws = BankDraws([np.array([10, 11, 12])], lambda truth, action: 0,
+    ...                   np.random.default_rng(0))
+    >>> sorted(draws(0, a) for a in range(3))
+    [10, 11, 12]
+    """
+
+    def __init__(
+        self,
+        pools: Sequence[npt.ArrayLike],
+        pool_of: Callable[[int, int], int],
+        rng: np.random.Generator,
+    ) -> None:
+        self._pools = [np.asarray(p) for p in pools]
+        for k, pool in enumerate(self._pools):
+            if pool.ndim != 1 or pool.size == 0:
+                raise ValueError(f"pool {k} must be a non-empty 1-D array; got shape {pool.shape}")
+        self._pool_of = pool_of
+        self._rng = _check_rng(rng)
+        self._left: dict[int, list[int]] = {}
+
+    def reset(self) -> None:
+        """Start a new attempt: every grasp of every pool can be drawn again."""
+        self._left.clear()
+
+    def __call__(self, truth: int, action: int) -> int:
+        k = int(self._pool_of(truth, action))
+        pool = self._pools[k]
+        left = self._left.get(k)
+        if not left:
+            left = self._left[k] = list(range(pool.size))
+        return int(pool[left.pop(int(self._rng.integers(len(left))))])
 
 
 def _check_labels(labels: npt.ArrayLike) -> np.ndarray:

@@ -79,7 +79,9 @@ def run(
     identifier, policy
         The strategy.
     measure : callable
-        ``measure(truth, action) -> observation``.
+        ``measure(truth, action) -> observation``. If it has a ``reset()`` method (a
+        :class:`hapnb.strategies.evaluation.BankDraws`), it is called first: an
+        identification's grasps are new ones.
     truth : int
         The presented hypothesis (only ``measure`` sees it).
     rng : numpy.random.Generator
@@ -95,6 +97,9 @@ def run(
     """
     identifier.reset()
     policy.reset()
+    reset_measure = getattr(measure, "reset", None)
+    if callable(reset_measure):
+        reset_measure()
     available = np.ones(n_actions, dtype=bool)
     actions: list[int] = []
     observations: list[int] = []
