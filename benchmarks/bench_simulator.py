@@ -3,19 +3,22 @@
 Run with ``nox -s benchmark`` (or ``python benchmarks/bench_simulator.py``). Each hand's
 full dataset (10 repeats of every object and pose) is simulated once with one thread and
 once with every core, and the rates are printed side by side with their ratio. The goal
-for the ReFlex-like hand is at least 300 grasps/s on 2 cores.
+for the ReFlex-like hand is at least 300 grasps/s on 2 cores. A third row runs the ReFlex
+with its joint damping stepped explicitly (``Hand.implicit_damping=False``): faster, but
+not the default, since it changes the settled grasps (see :class:`hapnb.sim.hands.Hand`).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import time
 
-from hapnb.sim import Noise, simulate_grasps
+from hapnb.sim import Hand, Noise, get_hand, simulate_grasps
 
 
-def rate(catalogue: str, hand: str, repeats: int, threads: int) -> float:
+def rate(catalogue: str, hand: str | Hand, repeats: int, threads: int) -> float:
     """Grasps per second of one full dataset."""
     noise = Noise(orientation_error=20, sensor_noise=0.5, encoder_noise=0.3)
     start = time.perf_counter()
@@ -29,14 +32,16 @@ def main() -> None:
     args = parser.parse_args()
     cores = os.cpu_count() or 1
     simulate_grasps("xia2021-objects", "reflex-takktile", objects=[1], poses=[1])  # warm-up
-    for catalogue, hand in (
-        ("xia2021-objects", "reflex-takktile"),
-        ("beams-table1", "soft-gripper"),
+    explicit = dataclasses.replace(get_hand("reflex-takktile"), implicit_damping=False)
+    for label, catalogue, hand in (
+        ("reflex-takktile", "xia2021-objects", "reflex-takktile"),
+        ("soft-gripper", "beams-table1", "soft-gripper"),
+        ("reflex, explicit damping", "xia2021-objects", explicit),
     ):
         serial = rate(catalogue, hand, args.repeats, 1)
         parallel = rate(catalogue, hand, args.repeats, cores)
         print(
-            f"{hand:16s}: serial {serial:7.0f} grasps/s, {cores} threads {parallel:7.0f} grasps/s"
+            f"{label:24s}: serial {serial:7.0f} grasps/s, {cores} threads {parallel:7.0f} grasps/s"
             f" (x{parallel / serial:.2f})"
         )
     print("goal: >= 300 grasps/s for reflex-takktile on 2 cores")

@@ -240,7 +240,7 @@ descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt
 smoothed as on the objects: each training grasp is spread over the codebook codes near it, by the bandwidth of highest
 leave-one-out log-likelihood (column `bandwidth` of `results/comparison_beams.csv`), and Perks' pseudo-count 1/K is added (it was a pseudo-count of 0.5).
 The policies are the variance rule, EIG, Algorithm 1's IG and random. Every one of the #sg.n_pairs starts is run,
-with glances drawn from a bank of fresh simulated grasps (the same draws for every pair), at the calibrated
+with glances drawn from a bank of fresh simulated grasps (the same draws for every pair, none twice in one attempt), at the calibrated
 noise and at the planned noise `BEAM_NOISE` (scale 1). Every pair is scored by the one evaluator of both studies
 (`hapnb.strategies.evaluation`): accuracy is read from each trial's first attempt (an independent identification);
 the glances of a trial count every glance of every attempt until one is correct; a trial still wrong after

@@ -280,7 +280,8 @@ every column).
 Each identification grasp is simulated with a uniform orientation error of up to ±#(s2.orientation_error)° plus the dataset's
 noise, classified to its nearest cluster, and Algorithm 1 eliminates candidates as in Scenario 1.
 Accuracy (Algorithm 3) and efficiency (Algorithm 4) use #s2.trials trials per object (the paper: #px.trials_per_object),
-drawing from #s2.bank_size pre-simulated noisy grasps per (object, pose).
+drawing from #s2.bank_size pre-simulated noisy grasps per (object, pose), never the same grasp twice in one
+identification (a grasp read twice would count as two independent measurements).
 
 *How trials are scored* (`hapnb.strategies.evaluation`, the one evaluator of every study). Accuracy is read from
 each trial's first attempt: an attempt is an independent identification, distributed as an Algorithm 3 trial. The

@@ -610,11 +610,12 @@ def test_the_cache_key_names_the_engine_and_contourpy_versions(monkeypatch):
 
 
 @pytest.mark.parametrize("hand_name", ["reflex-takktile", "soft-gripper"])
-def test_explicit_damping_is_used_only_where_an_euler_step_keeps_it_stable(hand_name):
-    # An explicit Euler step of joint damping b is stable while dt * b / lambda < 2, lambda
-    # the smallest eigenvalue of a finger's joint inertia matrix; it must hold with a margin
-    # of 2 over a grid of each finger's range of motion wherever the hand turns MuJoCo's
-    # implicit damping off.
+def test_explicit_damping_would_keep_an_euler_step_stable(hand_name):
+    # Hand.implicit_damping=False steps the joint damping b explicitly, which is stable
+    # while dt * b / lambda < 2, lambda the smallest eigenvalue of a finger's joint inertia
+    # matrix. Both hands must keep a margin of 2 over a grid of each finger's range of
+    # motion, and the option must reach the compiled model (and be off by default).
+    import dataclasses
     import math
 
     import mujoco
@@ -622,13 +623,16 @@ def test_explicit_damping_is_used_only_where_an_euler_step_keeps_it_stable(hand_
     from hapnb.sim import get_hand
     from hapnb.sim.scene import build_scene
 
-    hand = get_hand(hand_name)
+    default = get_hand(hand_name)
+    hand = dataclasses.replace(default, implicit_damping=False)
     catalogue = load_catalogue("xia2021-objects" if hand.encoders else "beams-table1")
+    flag = mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    assert (
+        not build_scene(catalogue, catalogue.object_ids[0], default).model.opt.disableflags & flag
+    )
     scene = build_scene(catalogue, catalogue.object_ids[0], hand)
     model = scene.model
-    assert bool(model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP) == (
-        not hand.implicit_damping
-    )
+    assert model.opt.disableflags & flag
     data = mujoco.MjData(model)
     worst = 0.0
     full = np.zeros((model.nv, model.nv))
@@ -641,6 +645,5 @@ def test_explicit_damping_is_used_only_where_an_euler_step_keeps_it_stable(hand_
             smallest = np.linalg.eigvalsh(full[np.ix_(dofs, dofs)]).min()
             worst = max(worst, model.opt.timestep * hand.damping / smallest)
     print(f"{hand_name}: largest dt * b / lambda = {worst:.3f} (explicit bound 2)")
-    if not hand.implicit_damping:
-        assert math.isfinite(worst)
-        assert worst < 1.0
+    assert math.isfinite(worst)
+    assert worst < 1.0

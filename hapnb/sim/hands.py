@@ -127,8 +127,11 @@ class Hand:
         Whether MuJoCo's Euler step integrates the joint damping implicitly (its default,
         ``mjDSBL_EULERDAMP`` off). An explicit step is stable while ``timestep x damping /
         lambda < 2``, lambda the smallest eigenvalue of a finger's joint inertia matrix
-        (``tests/test_sim.py`` checks it over the hand's range of motion); where the
-        damping is that light, an explicit step saves a factorisation per step.
+        (``tests/test_sim.py`` checks both hands with a margin of 2), and saves MuJoCo a
+        factorisation per step: 17 % fewer seconds per ReFlex grasp
+        (``benchmarks/bench_simulator.py``). It is not the default of either hand: it
+        changes the settled grasps as much as another noise draw would (grasps that push or
+        turn the object end elsewhere), and with them every prediction.
     """
 
     name: str
@@ -232,9 +235,6 @@ def reflex_takktile() -> Hand:
         sensor_kind="takktile",
         encoders=True,
         spread=3.0,
-        # timestep x damping / lambda is at most 0.47 over the fingers' range of motion,
-        # four times inside an explicit step's bound of 2.
-        implicit_damping=False,
     )
 
 
