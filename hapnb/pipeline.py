@@ -183,14 +183,12 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "orientation_levels": [0.0, 20.0],
             "sensor_levels": [1.0],
             "n_jobs": 1,
-            "n_random_tables": 3,
             "n_boot": 200,
         },
         outputs=(
             "results/comparison_objects_sweep.csv",
             "results/comparison_objects.csv",
             "results/policy_gap_to_optimum.csv",
-            "results/policies_vs_optimum.csv",
             "results/planning_vs_eig_objects.json",
             "results/comparison_objects_summary.json",
         ),
@@ -215,6 +213,13 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/planning_vs_eig_beams.json",
         ),
         minutes=1.3,
+    ),
+    NotebookRun(
+        "10-policies-vs-optimum.ipynb",
+        {},
+        {"n_random_tables": 3, "n_jobs": 1},
+        outputs=("results/policies_vs_optimum.csv",),
+        minutes=1.0,
     ),
 )
 
