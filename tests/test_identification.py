@@ -1,6 +1,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from hapnb.strategies.evaluation import (
@@ -146,3 +147,42 @@ def test_bad_arguments_are_named():
             np.random.default_rng(0),
             objects=[7],
         )
+
+
+def test_object_setting_learns_from_a_training_bank_of_its_own_size(monkeypatch):
+    # The training bank holds train_size grasps per (object, pose), the test bank
+    # bank_size, from the seeds object_setting always used.
+    from hapnb.objects import comparison
+    from hapnb.seeds import child_seeds
+
+    calls = []
+
+    class Bank:
+        def __init__(self, n):
+            self.codes = np.zeros((2, 3, n), dtype=int)
+            self.clusters = np.zeros((2, 3, n), dtype=int)
+
+    def simulate(_describer, _noise, n, seed, **_codebook):
+        calls.append((n, seed))
+        return Bank(n)
+
+    class Describer:
+        descriptions_ = pd.DataFrame(np.zeros((2, 3), dtype=int))
+        n_clusters_ = 2
+
+    class Codebook:
+        n_clusters_ = 4
+
+        def centres(self):
+            return np.eye(4)
+
+    monkeypatch.setattr(comparison.ClusterBank, "simulate", staticmethod(simulate))
+    monkeypatch.setattr(comparison, "expected_features", lambda *_: None)
+    train_seed, test_seed = child_seeds(7, 2)
+    comparison.object_setting(
+        "x", Describer(), Codebook(), None, None, bank_size=5, seed=7, train_size=40
+    )
+    assert calls == [(40, train_seed), (5, test_seed)]
+    calls.clear()
+    comparison.object_setting("x", Describer(), Codebook(), None, None, bank_size=5, seed=7)
+    assert calls == [(5, train_seed), (5, test_seed)]

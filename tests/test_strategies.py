@@ -435,7 +435,7 @@ def test_bank_draws_never_repeat_a_grasp_within_an_attempt_until_the_pool_is_spe
     from hapnb.strategies.evaluation import BankDraws
 
     pools = [np.array([10, 11, 12, 13]), np.array([20, 21])]
-    draws = BankDraws(pools, lambda truth, action: action, np.random.default_rng(3))
+    draws = BankDraws(pools, lambda _truth, action: action, np.random.default_rng(3))
     first_round = [draws(0, 0) for _ in range(4)]
     assert sorted(first_round) == [10, 11, 12, 13]
     second_round = [draws(0, 0) for _ in range(4)]  # spent: a new round of all four
@@ -449,7 +449,7 @@ def test_bank_draws_first_draw_of_a_pool_is_a_draw_with_replacement():
     from hapnb.strategies.evaluation import BankDraws
 
     pool = np.arange(100, 125)
-    draws = BankDraws([pool], lambda truth, action: 0, np.random.default_rng(8))
+    draws = BankDraws([pool], lambda *_: 0, np.random.default_rng(8))
     reference = np.random.default_rng(8)
     for _ in range(20):
         draws.reset()
@@ -465,7 +465,7 @@ def test_the_loop_starts_every_attempt_with_fresh_bank_draws():
         def reset(self):
             self.seen = []
 
-        def update(self, action, observation):
+        def update(self, _action, observation):
             self.seen.append(observation)
 
         def finished(self):
@@ -481,12 +481,12 @@ def test_the_loop_starts_every_attempt_with_fresh_bank_draws():
         def observe(self, action, observation):
             pass
 
-        def choose(self, identifier, available, rng):
+        def choose(self, *_):
             return 0
 
     pool = np.array([0, 1, 2, 3])
     rng = np.random.default_rng(0)
-    draws = BankDraws([pool], lambda truth, action: 0, rng)
+    draws = BankDraws([pool], lambda *_: 0, rng)
     overlaps = 0
     for _ in range(200):
         one = run(TwoGrasps(), AlwaysZero(), draws, 0, rng, n_actions=1, budget=2)
@@ -502,4 +502,4 @@ def test_bank_draws_refuse_an_empty_pool():
     from hapnb.strategies.evaluation import BankDraws
 
     with pytest.raises(ValueError, match="pool 1 must be a non-empty"):
-        BankDraws([np.array([1]), np.array([])], lambda t, a: 0, np.random.default_rng(0))
+        BankDraws([np.array([1]), np.array([])], lambda *_: 0, np.random.default_rng(0))

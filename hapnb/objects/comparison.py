@@ -131,16 +131,20 @@ def object_setting(
     seed: int,
     budget: int = BUDGET,
     confidence: float = CONFIDENCE,
+    train_size: int | None = None,
 ) -> ObjectSetting:
     """Simulate the training and test banks of one setting and learn the models.
 
-    The codebook model's smoothing is chosen on the training bank alone
+    Each bank holds ``bank_size`` grasps per (object, pose); the training bank holds
+    ``train_size`` instead when it is given (:mod:`hapnb.objects.training_curve`), from
+    the same seed. The codebook model's smoothing is chosen on the training bank alone
     (:func:`hapnb.strategies.likelihood.select_smoothing`); the descriptions' clusters
     (few, for the IG policy's labels) and the ``"Bayes, Lidstone"`` model keep a
     pseudo-count of :data:`LIDSTONE_ALPHA`.
     """
     train_seed, test_seed = child_seeds(seed, 2)
-    train = ClusterBank.simulate(describer, noise, bank_size, seed=train_seed, codebook=codebook)
+    n_train = bank_size if train_size is None else train_size
+    train = ClusterBank.simulate(describer, noise, n_train, seed=train_seed, codebook=codebook)
     test = ClusterBank.simulate(describer, noise, bank_size, seed=test_seed, codebook=codebook)
     k = codebook.n_clusters_
     likelihood, smoothing = smoothed_likelihood(train.codes, codebook.centres())

@@ -1,0 +1,120 @@
+"""How much practice the Bayesian identifier needs: accuracy and grasps against training size.
+
+``python -m hapnb.objects.training_curve`` runs one uncertainty setting of notebook 08's
+sweep (±20° by default) with the same dataset, codebook, test bank and trial seed as the
+sweep, and training banks of several sizes (grasps per object and pose; the sweep's is
+25). Only the measurement model and its smoothing change with the size (both learnt from
+the training bank alone), so every row is scored on the same measurements. It takes a
+few minutes on 2 cores and is not part of ``nox -s reproduce``, whose time it would
+double; with ``HAPNB_SIM_CACHE`` set to ``data/interim/sim-cache`` it reuses the physics
+that the reproduce cached.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from dataclasses import replace
+
+import pandas as pd
+
+from hapnb.objects.comparison import evaluate_pair, object_setting
+from hapnb.results import write_csv
+from hapnb.seeds import child_seeds
+from hapnb.sim import simulate_grasps
+from hapnb.sim.defaults import DATASET_NOISE
+from hapnb.strategies.descriptions import GraspDescriber
+
+__all__ = ["SWEEP", "training_curve"]
+
+#: Notebook 08's parameters (its ``parameters`` cell and ``hapnb.pipeline.NOTEBOOKS``), on
+#: which the curve's seeds depend: the settings' order fixes each setting's trial seed.
+SWEEP = {
+    "dataset_seed": 1,
+    "repeats": 10,
+    "codebook_k": 160,
+    "bank_size": 25,
+    "n_trials": 20,
+    "seed": 11,
+    "orientation_levels": (0.0, 10.0, 20.0, 30.0),
+    "sensor_levels": (1.0, 2.0),
+}
+
+
+def training_curve(
+    sizes: Sequence[int],
+    pairs: Sequence[tuple[str, str]] = (("EIG", "Bayes"), ("rollout", "Bayes")),
+    *,
+    orientation_error: float = 20.0,
+) -> pd.DataFrame:
+    """Each pair's accuracy and grasps with a training bank of each size.
+
+    Parameters
+    ----------
+    sizes : sequence of int
+        Training grasps per (object, pose).
+    pairs : sequence of (policy, identifier)
+        Pairs of :data:`hapnb.objects.comparison.OBJECT_STRATEGIES`.
+    orientation_error : float, default=20.0
+        The setting: one of :data:`SWEEP`'s orientation levels.
+
+    Returns
+    -------
+    DataFrame
+        One row per (size, pair): ``train_size``, ``bandwidth`` and the fields of
+        :func:`hapnb.objects.comparison.evaluate_pair`.
+    """
+    levels = list(SWEEP["orientation_levels"])
+    if orientation_error not in levels:
+        raise ValueError(f"orientation_error must be one of {levels}; got {orientation_error!r}")
+    n_settings = len(levels) + len(SWEEP["sensor_levels"])
+    grasps = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        repeats=SWEEP["repeats"],
+        noise=DATASET_NOISE,
+        seed=SWEEP["dataset_seed"],
+    )
+    kwargs = {"random_state": SWEEP["dataset_seed"], "progress": False}
+    describer = GraspDescriber(unique_descriptions=True, **kwargs).fit(grasps)
+    codebook = GraspDescriber(n_clusters=SWEEP["codebook_k"], **kwargs).fit(grasps)
+    bank_seed, trial_root = child_seeds(SWEEP["seed"], 2)
+    trial_seed = child_seeds(trial_root, n_settings)[levels.index(orientation_error)]
+    noise = replace(DATASET_NOISE, orientation_error=orientation_error)
+    rows = []
+    for size in sizes:
+        setting = object_setting(
+            f"{orientation_error:g}°",
+            describer,
+            codebook,
+            grasps,
+            noise,
+            bank_size=SWEEP["bank_size"],
+            seed=bank_seed,
+            train_size=int(size),
+        )
+        for policy, identifier in pairs:
+            row = evaluate_pair(policy, identifier, setting, SWEEP["n_trials"], seed=trial_seed)
+            rows.append({"train_size": int(size), "bandwidth": setting.smoothing.bandwidth, **row})
+    return pd.DataFrame(rows)
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    """Print the curve (and write it as CSV with ``--out``)."""
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--sizes", type=int, nargs="+", default=[25, 50, 100])
+    parser.add_argument("--orientation-error", type=float, default=20.0)
+    parser.add_argument("--out", help="CSV file to write")
+    args = parser.parse_args(argv)
+    if any(n < 1 for n in args.sizes):
+        parser.error(f"--sizes must be >= 1; got {args.sizes}")
+    curve = training_curve(args.sizes, orientation_error=args.orientation_error)
+    columns = ["train_size", "policy", "identifier", "bandwidth", "accuracy", "mean_grasps"]
+    columns += ["ci_low", "ci_high", "unidentified"]
+    print(curve[columns].round(4).to_string(index=False))
+    if args.out:
+        write_csv(curve.drop(columns=["trial_grasps"], errors="ignore"), args.out)
+
+
+if __name__ == "__main__":
+    main()
