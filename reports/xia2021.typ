@@ -425,8 +425,12 @@ numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
 )
 #let u20 = pvs.at("±20°")
 #let goal(u) = {
-  let good = u.accuracy >= calc.max(cms.accuracy_goal, u.against_accuracy)
-  if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if u.ratio < 1 and good { [met by the point estimate only: the interval reaches 1 or beyond] } else if u.ratio < 1 { [not met: fewer grasps, but the accuracy is below the goal] } else { [not met] }
+  let level = u.accuracy >= cms.accuracy_goal
+  let good = level and u.accuracy >= u.against_accuracy
+  if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if u.ratio < 1 and good { [met by the point estimate only: the interval reaches 1 or beyond] } else if u.ratio < 1 and not level { [not met: fewer grasps, but the accuracy is below the goal] } else if u.ratio < 1 { [not met: fewer grasps, but at a lower accuracy than EIG + Bayes] } else { [not met] }
 }
 At ±20° the goal (fewer grasps than EIG + Bayes at equal or better accuracy, at least #pct(cms.accuracy_goal)) is
 #goal(u20). Without orientation error it is #goal(pvs.at("none")). Simulated data.
+How the accuracy of both pairs grows with the training bank (the Bayesian model's practice grasps, here
+#cms.bank_size per object and pose) is measured by `python -m hapnb.objects.training_curve`, on the same test bank
+and trials; it is not part of the reproduce, whose time it would double.
