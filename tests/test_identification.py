@@ -186,3 +186,22 @@ def test_object_setting_learns_from_a_training_bank_of_its_own_size(monkeypatch)
     calls.clear()
     comparison.object_setting("x", Describer(), Codebook(), None, None, bank_size=5, seed=7)
     assert calls == [(5, train_seed), (5, test_seed)]
+
+
+def test_the_training_curve_takes_notebook_08s_parameters(paths):
+    # training_curve.SWEEP copies the sweep's parameters (its seeds depend on them): they
+    # must be notebook 08's defaults with the pipeline's values over them.
+    import ast
+
+    import papermill as pm
+
+    from hapnb.objects.training_curve import SWEEP
+    from hapnb.pipeline import NOTEBOOKS
+
+    declared = pm.inspect_notebook(str(paths.notebooks / "08-comparison-objects.ipynb"))
+    defaults = {name: ast.literal_eval(p["default"]) for name, p in declared.items()}
+    (run,) = [r for r in NOTEBOOKS if r.name == "08-comparison-objects.ipynb"]
+    used = {**defaults, **run.parameters}
+    for name, value in SWEEP.items():
+        expected = tuple(used[name]) if isinstance(value, tuple) else used[name]
+        assert value == expected, name

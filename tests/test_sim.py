@@ -611,10 +611,10 @@ def test_the_cache_key_names_the_engine_and_contourpy_versions(monkeypatch):
 
 @pytest.mark.parametrize("hand_name", ["reflex-takktile", "soft-gripper"])
 def test_explicit_damping_would_keep_an_euler_step_stable(hand_name):
-    # Hand.implicit_damping=False steps the joint damping b explicitly, which is stable
-    # while dt * b / lambda < 2, lambda the smallest eigenvalue of a finger's joint inertia
-    # matrix. Both hands must keep a margin of 2 over a grid of each finger's range of
-    # motion, and the option must reach the compiled model (and be off by default).
+    # Hand.implicit_damping=False steps the joint damping b explicitly; for the damping
+    # term alone that is stable while dt * b / lambda < 2, lambda the smallest eigenvalue of
+    # a finger's joint inertia matrix. Both hands must keep a margin of 2 over a grid of each
+    # finger's range of motion, and the option must reach the compiled model (off by default).
     import dataclasses
     import math
 

@@ -4,7 +4,8 @@
 sweep (±20° by default) with the same dataset, codebook, test bank and trial seed as the
 sweep, and training banks of several sizes (grasps per object and pose; the sweep's is
 25). Only the measurement model and its smoothing change with the size (both learnt from
-the training bank alone), so every row is scored on the same measurements. It takes a
+the training bank alone); every row draws from the same test bank with the same trial
+seed (the draws part once two policies grasp differently). It takes a
 few minutes on 2 cores and is not part of ``nox -s reproduce``, whose time it would
 double; with ``HAPNB_SIM_CACHE`` set to ``data/interim/sim-cache`` it reuses the physics
 that the reproduce cached.

@@ -125,11 +125,12 @@ class Hand:
         the joint feels them (MuJoCo's ``armature``).
     implicit_damping : bool, default=True
         Whether MuJoCo's Euler step integrates the joint damping implicitly (its default,
-        ``mjDSBL_EULERDAMP`` off). An explicit step is stable while ``timestep x damping /
-        lambda < 2``, lambda the smallest eigenvalue of a finger's joint inertia matrix
-        (``tests/test_sim.py`` checks both hands with a margin of 2), and saves MuJoCo a
-        factorisation per step: 17 % fewer seconds per ReFlex grasp
-        (``benchmarks/bench_simulator.py``). It is not the default of either hand: it
+        ``mjDSBL_EULERDAMP`` off). For the damping term alone, an explicit step is stable
+        while ``timestep x damping / lambda < 2``, lambda the smallest eigenvalue of a
+        finger's joint inertia matrix (``tests/test_sim.py`` checks both hands with a margin
+        of 2; the servo and flexure springs, stepped explicitly either way, use up part of
+        it), and saves MuJoCo a factorisation per step: 15-17 % fewer seconds per ReFlex
+        grasp (``benchmarks/bench_simulator.py``). It is not the default of either hand: it
         changes the settled grasps as much as another noise draw would (grasps that push or
         turn the object end elsewhere), and with them every prediction.
     """

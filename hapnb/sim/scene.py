@@ -34,6 +34,7 @@ measured force over indentation of each material beside its stiffness.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 
 import mujoco
@@ -317,6 +318,7 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
 
 
 _SCENES: dict[tuple, Scene] = {}
+_SCENES_LOCK = threading.Lock()  # the simulator's threads share the cache
 
 
 def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
@@ -425,8 +427,10 @@ def build_scene(catalogue: Catalogue, object_id: object, hand: Hand) -> Scene:
         obj.materials,
         hand,
     )
-    if key not in _SCENES:
-        if len(_SCENES) > 128:
-            _SCENES.clear()
-        _SCENES[key] = _build(catalogue, obj, hand)
-    return _SCENES[key]
+    with _SCENES_LOCK:
+        scene = _SCENES.get(key)
+        if scene is None:
+            if len(_SCENES) > 128:
+                _SCENES.clear()
+            scene = _SCENES[key] = _build(catalogue, obj, hand)
+    return scene

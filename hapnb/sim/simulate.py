@@ -5,9 +5,10 @@ hand's mount is placed for the pose (height, approach angle, this grasp's
 orientation error, offset and jitter), the tendon servos are ramped from the
 open to the closed pose, and the state is read once the grasp has settled (its
 fingers and the object still, see :data:`SETTLE_SPEED`) or its longest hold is
-over. The grasps of one object run together in :func:`mujoco.rollout.rollout`, in chunks
-of simulated time between which the settled grasps are set aside; threads run the
-objects' grasps side by side, each in its own rollout (:func:`_settle_batch`).
+over. A batch is cut into work units of one object's grasps, which threads run side by
+side (:func:`_settle_batch`); a unit's grasps run together in
+:func:`mujoco.rollout.rollout`, in chunks of simulated time between which the settled
+grasps are set aside.
 
 The output follows :mod:`hapnb.io.schema`: one row per grasp, columns ``object``,
 ``pose``, ``height``, ``angle``, ``trial`` and one column per sensor of the
@@ -325,7 +326,9 @@ def _roll_until_settled(
             control_spec=_CONTROL,
             nstep=stop - start,
             initial_warmstart=np.zeros((m, model.nv)),
-            persistent_pool=True,
+            # A pool only for several threads: the one-thread rollouts of _settle_batch's
+            # units would otherwise share MuJoCo's one module-level pool.
+            persistent_pool=len(datas) > 1,
         )
         final[active] = state[:, -1, :]
         steps[active] = stop
