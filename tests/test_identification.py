@@ -188,20 +188,28 @@ def test_object_setting_learns_from_a_training_bank_of_its_own_size(monkeypatch)
     assert calls == [(5, train_seed), (5, test_seed)]
 
 
-def test_the_training_curve_takes_notebook_08s_parameters(paths):
-    # training_curve.SWEEP copies the sweep's parameters (its seeds depend on them): they
-    # must be notebook 08's defaults with the pipeline's values over them.
+@pytest.mark.parametrize(
+    ("module", "constant", "notebook"),
+    [
+        ("hapnb.objects.training_curve", "SWEEP", "08-comparison-objects.ipynb"),
+        ("hapnb.objects.prediction_spread", "NOTEBOOK_05", "05-scenario2-uncertainty.ipynb"),
+    ],
+)
+def test_the_command_lines_take_their_notebooks_parameters(paths, module, constant, notebook):
+    # The training curve and the prediction spread copy a notebook's parameters (their seeds
+    # depend on them): they must be its defaults with the pipeline's values over them.
     import ast
+    import importlib
 
     import papermill as pm
 
-    from hapnb.objects.training_curve import SWEEP
     from hapnb.pipeline import NOTEBOOKS
 
-    declared = pm.inspect_notebook(str(paths.notebooks / "08-comparison-objects.ipynb"))
+    copied = getattr(importlib.import_module(module), constant)
+    declared = pm.inspect_notebook(str(paths.notebooks / notebook))
     defaults = {name: ast.literal_eval(p["default"]) for name, p in declared.items()}
-    (run,) = [r for r in NOTEBOOKS if r.name == "08-comparison-objects.ipynb"]
+    (run,) = [r for r in NOTEBOOKS if r.name == notebook]
     used = {**defaults, **run.parameters}
-    for name, value in SWEEP.items():
+    for name, value in copied.items():
         expected = tuple(used[name]) if isinstance(value, tuple) else used[name]
         assert value == expected, name

@@ -1,0 +1,146 @@
+"""How far the simulated predictions move from one realisation of the simulated data to another.
+
+``python -m hapnb.objects.prediction_spread`` repeats notebook 05's chain with other seeds:
+the dataset (10 repeats of every object and pose under ``DATASET_NOISE``), the describer
+(elbow, raised to unique descriptions, K up to 80, columns that are mostly noise left
+out), and Scenario 2 at ±20° (a bank of 50 grasps per object and pose, 100 trials per
+object, Algorithm 1 with hard elimination). Realisation r takes the seeds ``1 + 10 r``
+(dataset), ``2 + 10 r`` (bank) and ``3 + 10 r`` (trials); realisation 0 is notebook 05's
+own, so its row reproduces ``scenario2_summary.json`` and ``sim_table1_summary.json``.
+The physics is the same; only the noise draws differ. Each realisation takes about two
+minutes on 2 cores, and the command is not part of ``nox -s reproduce``.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hapnb.io.published import load_published_labels
+from hapnb.objects.scenario2 import (
+    ClusterBank,
+    compare_descriptions,
+    round_objects,
+    scenario2_summary,
+    scenario2_tables,
+)
+from hapnb.paths import ProjectPaths
+from hapnb.results import write_csv
+from hapnb.sim import simulate_grasps
+from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
+from hapnb.strategies.descriptions import GraspDescriber
+from hapnb.strategies.evaluation import efficiency_evaluation, exact_measure
+from hapnb.strategies.policies import IGPolicy
+
+__all__ = ["NOTEBOOK_05", "prediction_spread"]
+
+#: Notebook 05's parameters (its ``parameters`` cell and ``hapnb.pipeline.NOTEBOOKS``).
+NOTEBOOK_05 = {
+    "repeats": 10,
+    "k_max": 80,
+    "bank_size": 50,
+    "n_trials": 100,
+    "dataset_seed": 1,
+    "bank_seed": 2,
+    "trial_seed": 3,
+    "max_noise_share": 0.5,
+}
+
+
+def _realisation(r: int, published: pd.DataFrame) -> dict[str, float | int]:
+    p = NOTEBOOK_05
+    dataset_seed, bank_seed, trial_seed = (
+        p[k] + 10 * r for k in ("dataset_seed", "bank_seed", "trial_seed")
+    )
+    grasps = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        repeats=p["repeats"],
+        noise=DATASET_NOISE,
+        seed=dataset_seed,
+    )
+    describer = GraspDescriber(
+        unique_descriptions=True,
+        k_range=(2, p["k_max"]),
+        max_noise_share=p["max_noise_share"],
+        random_state=dataset_seed,
+        progress=False,
+    ).fit(grasps)
+    labels = describer.descriptions_.to_numpy()
+    rng = np.random.default_rng(trial_seed)
+    without = efficiency_evaluation(
+        labels,
+        exact_measure(labels),
+        IGPolicy(labels),
+        1,
+        rng,
+        object_names=list(describer.descriptions_.index),
+    )[["object", "grasps"]]
+    bank = ClusterBank.simulate(describer, SCENARIO2_NOISE, p["bank_size"], seed=bank_seed)
+    accuracy, efficiency = scenario2_tables(describer, bank, p["n_trials"], rng)
+    summary = scenario2_summary(accuracy, efficiency, without, round_objects())
+    return {
+        "realisation": r,
+        "dataset_seed": dataset_seed,
+        "elbow_k": int(describer.elbow_k_),
+        "k_used": int(describer.n_clusters_),
+        "adjusted_rand_index": compare_descriptions(published, describer.descriptions_)[
+            "adjusted_rand_index"
+        ],
+        "bank_agreement": float(bank.agreement(describer.descriptions_).to_numpy().mean()),
+        "correct": summary["overall_correct"],
+        "mean_grasps": summary["mean_grasps"],
+        "mean_grasps_without": summary["mean_grasps_without"],
+        "gave_up_trials": summary["gave_up_trials"],
+    }
+
+
+def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.DataFrame:
+    """One row per realisation: the describer's K and the Scenario 2 predictions.
+
+    Parameters
+    ----------
+    realisations : sequence of int
+        Realisation numbers (0 is notebook 05's seeds).
+    paths : ProjectPaths
+        Where the published Table 1 lies.
+
+    Returns
+    -------
+    DataFrame
+        ``realisation``, ``dataset_seed``, ``elbow_k``, ``k_used``,
+        ``adjusted_rand_index`` (against the published Table 1), ``bank_agreement``,
+        ``correct`` and ``mean_grasps`` (Scenario 2), ``mean_grasps_without`` (exact
+        measurements) and ``gave_up_trials``.
+    """
+    if any(int(r) < 0 for r in realisations):
+        raise ValueError(f"realisations must be >= 0; got {list(realisations)}")
+    published = load_published_labels(paths.external / "xia2021_table1_labels.csv")
+    return pd.DataFrame([_realisation(int(r), published) for r in realisations])
+
+
+def main(argv: Sequence[str] | None = None) -> None:
+    """Print the spread (and write it as CSV with ``--out``)."""
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--realisations", type=int, default=4, help="how many, from 0")
+    parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
+    parser.add_argument("--out", help="CSV file to write")
+    args = parser.parse_args(argv)
+    if args.realisations < 1:
+        parser.error(f"--realisations must be >= 1; got {args.realisations}")
+    table = prediction_spread(range(args.realisations), ProjectPaths.discover(args.root))
+    print(table.round(4).to_string(index=False))
+    summary = table[["elbow_k", "k_used", "correct", "mean_grasps"]].agg(
+        ["mean", "std", "min", "max"]
+    )
+    print(summary.round(4).to_string())
+    if args.out:
+        write_csv(table, Path(args.out))
+
+
+if __name__ == "__main__":
+    main()
