@@ -51,7 +51,7 @@ NOTEBOOK_05 = {
 }
 
 
-def _realisation(r: int, published: pd.DataFrame) -> dict[str, float | int]:
+def _realisation(r: int, published: pd.DataFrame) -> dict[str, float | int | None]:
     p = NOTEBOOK_05
     dataset_seed, bank_seed, trial_seed = (
         p[k] + 10 * r for k in ("dataset_seed", "bank_seed", "trial_seed")
@@ -86,7 +86,7 @@ def _realisation(r: int, published: pd.DataFrame) -> dict[str, float | int]:
     return {
         "realisation": r,
         "dataset_seed": dataset_seed,
-        "elbow_k": int(describer.elbow_k_),
+        "elbow_k": None if describer.elbow_k_ is None else int(describer.elbow_k_),
         "k_used": int(describer.n_clusters_),
         "adjusted_rand_index": compare_descriptions(published, describer.descriptions_)[
             "adjusted_rand_index"
