@@ -53,6 +53,7 @@ __all__ = [
     "declared_path",
     "main",
     "maker_of",
+    "notebook_parameters",
     "run_notebooks",
     "select_notebooks",
 ]
@@ -279,6 +280,30 @@ def select_notebooks(only: Iterable[str] | None) -> list[NotebookRun]:
             hint = f"; did you mean {close[0]!r}?" if close else ""
             raise ValueError(f"no notebook {name!r} in the pipeline{hint} (known: {known})")
     return [run for run in NOTEBOOKS if run.name in set(wanted)]
+
+
+def notebook_parameters(paths: ProjectPaths, name: str) -> dict[str, Any]:
+    """The parameters ``reproduce`` runs a notebook with: its defaults, the pipeline's over them.
+
+    The defaults are read from the notebook's ``parameters`` cell (``name: type = value``
+    lines of literals); the values of :data:`NOTEBOOKS` replace them. Commands that repeat
+    a notebook's experiment with other seeds (:mod:`hapnb.objects.training_curve`,
+    :mod:`hapnb.objects.prediction_spread`) take them from here.
+
+    Raises
+    ------
+    ValueError
+        For a notebook that is not in :data:`NOTEBOOKS` (see :func:`select_notebooks`).
+    """
+    (run,) = select_notebooks([name])
+    cells = json.loads((paths.notebooks / name).read_text(encoding="utf-8"))["cells"]
+    (cell,) = [c for c in cells if "parameters" in c.get("metadata", {}).get("tags", [])]
+    defaults = {
+        node.target.id: ast.literal_eval(node.value)
+        for node in ast.parse("".join(cell["source"])).body
+        if isinstance(node, ast.AnnAssign) and isinstance(node.target, ast.Name) and node.value
+    }
+    return {**defaults, **run.parameters}
 
 
 def _integer(text: str) -> int | None:

@@ -188,28 +188,22 @@ def test_object_setting_learns_from_a_training_bank_of_its_own_size(monkeypatch)
     assert calls == [(5, train_seed), (5, test_seed)]
 
 
-@pytest.mark.parametrize(
-    ("module", "constant", "notebook"),
-    [
-        ("hapnb.objects.training_curve", "SWEEP", "08-comparison-objects.ipynb"),
-        ("hapnb.objects.prediction_spread", "NOTEBOOK_05", "05-scenario2-uncertainty.ipynb"),
-    ],
-)
-def test_the_command_lines_take_their_notebooks_parameters(paths, module, constant, notebook):
-    # The training curve and the prediction spread copy a notebook's parameters (their seeds
-    # depend on them): they must be its defaults with the pipeline's values over them.
-    import ast
-    import importlib
+def test_notebook_parameters_are_the_notebooks_defaults_under_the_pipelines_values(paths):
+    # The training curve and the prediction spread repeat notebooks 08 and 05 with these;
+    # the values below are read off the notebooks' parameters cells and NOTEBOOKS by hand.
+    from hapnb.pipeline import notebook_parameters
 
-    import papermill as pm
-
-    from hapnb.pipeline import NOTEBOOKS
-
-    copied = getattr(importlib.import_module(module), constant)
-    declared = pm.inspect_notebook(str(paths.notebooks / notebook))
-    defaults = {name: ast.literal_eval(p["default"]) for name, p in declared.items()}
-    (run,) = [r for r in NOTEBOOKS if r.name == notebook]
-    used = {**defaults, **run.parameters}
-    for name, value in copied.items():
-        expected = tuple(used[name]) if isinstance(value, tuple) else used[name]
-        assert value == expected, name
+    sweep = notebook_parameters(paths, "08-comparison-objects.ipynb")
+    assert sweep["seed"] == 11
+    assert sweep["dataset_seed"] == 1
+    assert sweep["codebook_k"] == 160
+    assert sweep["bank_size"] == 25  # the pipeline's value (the notebook's default too)
+    assert sweep["n_trials"] == 20
+    assert sweep["orientation_levels"] == [0.0, 10.0, 20.0, 30.0]
+    assert sweep["sensor_levels"] == [1.0, 2.0]
+    chain = notebook_parameters(paths, "05-scenario2-uncertainty.ipynb")
+    assert (chain["dataset_seed"], chain["bank_seed"], chain["trial_seed"]) == (1, 2, 3)
+    assert (chain["bank_size"], chain["n_trials"], chain["k_max"]) == (50, 100, 80)
+    assert chain["max_noise_share"] == 0.5
+    with pytest.raises(ValueError, match="no notebook"):
+        notebook_parameters(paths, "08-comparison-object.ipynb")

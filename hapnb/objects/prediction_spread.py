@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -29,6 +30,7 @@ from hapnb.objects.scenario2 import (
     scenario2_tables,
 )
 from hapnb.paths import ProjectPaths
+from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
 from hapnb.sim import simulate_grasps
 from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
@@ -36,23 +38,15 @@ from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import efficiency_evaluation, exact_measure
 from hapnb.strategies.policies import IGPolicy
 
-__all__ = ["NOTEBOOK_05", "prediction_spread"]
+__all__ = ["prediction_spread"]
 
-#: Notebook 05's parameters (its ``parameters`` cell and ``hapnb.pipeline.NOTEBOOKS``).
-NOTEBOOK_05 = {
-    "repeats": 10,
-    "k_max": 80,
-    "bank_size": 50,
-    "n_trials": 100,
-    "dataset_seed": 1,
-    "bank_seed": 2,
-    "trial_seed": 3,
-    "max_noise_share": 0.5,
-}
+#: The notebook whose chain the spread repeats; its parameters fix every size and seed.
+NOTEBOOK = "05-scenario2-uncertainty.ipynb"
 
 
-def _realisation(r: int, published: pd.DataFrame) -> dict[str, float | int | None]:
-    p = NOTEBOOK_05
+def _realisation(
+    r: int, published: pd.DataFrame, p: dict[str, Any]
+) -> dict[str, float | int | None]:
     dataset_seed, bank_seed, trial_seed = (
         p[k] + 10 * r for k in ("dataset_seed", "bank_seed", "trial_seed")
     )
@@ -107,7 +101,8 @@ def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.Da
     realisations : sequence of int
         Realisation numbers (0 is notebook 05's seeds).
     paths : ProjectPaths
-        Where the published Table 1 lies.
+        The project: the published Table 1, and notebook 05's parameters
+        (:func:`hapnb.pipeline.notebook_parameters`).
 
     Returns
     -------
@@ -120,7 +115,8 @@ def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.Da
     if any(int(r) < 0 for r in realisations):
         raise ValueError(f"realisations must be >= 0; got {list(realisations)}")
     published = load_published_labels(paths.external / "xia2021_table1_labels.csv")
-    return pd.DataFrame([_realisation(int(r), published) for r in realisations])
+    parameters = notebook_parameters(paths, NOTEBOOK)
+    return pd.DataFrame([_realisation(int(r), published, parameters) for r in realisations])
 
 
 def main(argv: Sequence[str] | None = None) -> None:

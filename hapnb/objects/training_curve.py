@@ -20,30 +20,23 @@ from dataclasses import replace
 import pandas as pd
 
 from hapnb.objects.comparison import evaluate_pair, object_setting
+from hapnb.paths import ProjectPaths
+from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
 from hapnb.seeds import child_seeds
 from hapnb.sim import simulate_grasps
 from hapnb.sim.defaults import DATASET_NOISE
 from hapnb.strategies.descriptions import GraspDescriber
 
-__all__ = ["SWEEP", "training_curve"]
+__all__ = ["training_curve"]
 
-#: Notebook 08's parameters (its ``parameters`` cell and ``hapnb.pipeline.NOTEBOOKS``), on
-#: which the curve's seeds depend: the settings' order fixes each setting's trial seed.
-SWEEP = {
-    "dataset_seed": 1,
-    "repeats": 10,
-    "codebook_k": 160,
-    "bank_size": 25,
-    "n_trials": 20,
-    "seed": 11,
-    "orientation_levels": (0.0, 10.0, 20.0, 30.0),
-    "sensor_levels": (1.0, 2.0),
-}
+#: The notebook whose sweep the curve repeats; its parameters fix the curve's seeds.
+NOTEBOOK = "08-comparison-objects.ipynb"
 
 
 def training_curve(
     sizes: Sequence[int],
+    paths: ProjectPaths,
     pairs: Sequence[tuple[str, str]] = (("EIG", "Bayes"), ("rollout", "Bayes")),
     *,
     orientation_error: float = 20.0,
@@ -54,10 +47,14 @@ def training_curve(
     ----------
     sizes : sequence of int
         Training grasps per (object, pose).
+    paths : ProjectPaths
+        The project: notebook 08's parameters (:func:`hapnb.pipeline.notebook_parameters`)
+        fix the dataset, the banks and every seed, the settings' order each setting's
+        trial seed.
     pairs : sequence of (policy, identifier)
         Pairs of :data:`hapnb.objects.comparison.OBJECT_STRATEGIES`.
     orientation_error : float, default=20.0
-        The setting: one of :data:`SWEEP`'s orientation levels.
+        The setting: one of notebook 08's orientation levels.
 
     Returns
     -------
@@ -65,21 +62,22 @@ def training_curve(
         One row per (size, pair): ``train_size``, ``bandwidth`` and the fields of
         :func:`hapnb.objects.comparison.evaluate_pair`.
     """
-    levels = list(SWEEP["orientation_levels"])
+    sweep = notebook_parameters(paths, NOTEBOOK)
+    levels = list(sweep["orientation_levels"])
     if orientation_error not in levels:
         raise ValueError(f"orientation_error must be one of {levels}; got {orientation_error!r}")
-    n_settings = len(levels) + len(SWEEP["sensor_levels"])
+    n_settings = len(levels) + len(sweep["sensor_levels"])
     grasps = simulate_grasps(
         "xia2021-objects",
         "reflex-takktile",
-        repeats=SWEEP["repeats"],
+        repeats=sweep["repeats"],
         noise=DATASET_NOISE,
-        seed=SWEEP["dataset_seed"],
+        seed=sweep["dataset_seed"],
     )
-    kwargs = {"random_state": SWEEP["dataset_seed"], "progress": False}
+    kwargs = {"random_state": sweep["dataset_seed"], "progress": False}
     describer = GraspDescriber(unique_descriptions=True, **kwargs).fit(grasps)
-    codebook = GraspDescriber(n_clusters=SWEEP["codebook_k"], **kwargs).fit(grasps)
-    bank_seed, trial_root = child_seeds(SWEEP["seed"], 2)
+    codebook = GraspDescriber(n_clusters=sweep["codebook_k"], **kwargs).fit(grasps)
+    bank_seed, trial_root = child_seeds(sweep["seed"], 2)
     trial_seed = child_seeds(trial_root, n_settings)[levels.index(orientation_error)]
     noise = replace(DATASET_NOISE, orientation_error=orientation_error)
     rows = []
@@ -90,12 +88,12 @@ def training_curve(
             codebook,
             grasps,
             noise,
-            bank_size=SWEEP["bank_size"],
+            bank_size=sweep["bank_size"],
             seed=bank_seed,
             train_size=int(size),
         )
         for policy, identifier in pairs:
-            row = evaluate_pair(policy, identifier, setting, SWEEP["n_trials"], seed=trial_seed)
+            row = evaluate_pair(policy, identifier, setting, sweep["n_trials"], seed=trial_seed)
             rows.append({"train_size": int(size), "bandwidth": setting.smoothing.bandwidth, **row})
     return pd.DataFrame(rows)
 
@@ -105,11 +103,14 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sizes", type=int, nargs="+", default=[25, 50, 100])
     parser.add_argument("--orientation-error", type=float, default=20.0)
+    parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
     parser.add_argument("--out", help="CSV file to write")
     args = parser.parse_args(argv)
     if any(n < 1 for n in args.sizes):
         parser.error(f"--sizes must be >= 1; got {args.sizes}")
-    curve = training_curve(args.sizes, orientation_error=args.orientation_error)
+    curve = training_curve(
+        args.sizes, ProjectPaths.discover(args.root), orientation_error=args.orientation_error
+    )
     columns = ["train_size", "policy", "identifier", "bandwidth", "accuracy", "mean_grasps"]
     columns += ["ci_low", "ci_high", "unidentified"]
     print(curve[columns].round(4).to_string(index=False))
