@@ -643,9 +643,6 @@ def _settle_batch(
     finger_speed = np.empty((n, n_f))
     threads = n_threads or _n_threads()
     units = _units(obj_index, len(chosen_objects), threads)
-    # Scenes are compiled once, here, so that no two threads build the same one.
-    for obj in chosen_objects:
-        build_scene(cat, obj.id, hand)
 
     def run(unit: tuple[int, np.ndarray]) -> tuple[np.ndarray, SettledGrasp]:
         k, sel = unit
