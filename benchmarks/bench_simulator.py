@@ -6,16 +6,22 @@ once with every core, and the rates are printed side by side with their ratio. T
 for the ReFlex-like hand is at least 300 grasps/s on 2 cores. A third row runs the ReFlex
 with its joint damping stepped explicitly (``Hand.implicit_damping=False``): faster, but
 not the default, since it changes the settled grasps (see :class:`hapnb.sim.hands.Hand`).
+A fourth row runs the ReFlex with every grasp simulated from its start
+(``settle_grasps(share_approach=False)``, the simulator before 2026-12-14) beside the
+default, which runs the fingers' common swing through free space once per scene.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import os
 import time
+from unittest import mock
 
 from hapnb.sim import Hand, Noise, get_hand, simulate_grasps
+from hapnb.sim import simulate as simulate_module
 
 
 def rate(catalogue: str, hand: str | Hand, repeats: int, threads: int) -> float:
@@ -24,6 +30,13 @@ def rate(catalogue: str, hand: str | Hand, repeats: int, threads: int) -> float:
     start = time.perf_counter()
     frame = simulate_grasps(catalogue, hand, repeats=repeats, noise=noise, n_threads=threads)
     return len(frame) / (time.perf_counter() - start)
+
+
+def _print(label: str, serial: float, parallel: float, cores: int) -> None:
+    print(
+        f"{label:25s}: serial {serial:7.0f} grasps/s, {cores} threads {parallel:7.0f} grasps/s"
+        f" (x{parallel / serial:.2f})"
+    )
 
 
 def main() -> None:
@@ -40,10 +53,13 @@ def main() -> None:
     ):
         serial = rate(catalogue, hand, args.repeats, 1)
         parallel = rate(catalogue, hand, args.repeats, cores)
-        print(
-            f"{label:24s}: serial {serial:7.0f} grasps/s, {cores} threads {parallel:7.0f} grasps/s"
-            f" (x{parallel / serial:.2f})"
-        )
+        _print(label, serial, parallel, cores)
+    # The simulator's units call settle_grasps by its module name: patched for this row only.
+    unshared = functools.partial(simulate_module.settle_grasps, share_approach=False)
+    with mock.patch.object(simulate_module, "settle_grasps", unshared):
+        serial = rate("xia2021-objects", "reflex-takktile", args.repeats, 1)
+        parallel = rate("xia2021-objects", "reflex-takktile", args.repeats, cores)
+    _print("reflex, approach unshared", serial, parallel, cores)
     print("goal: >= 300 grasps/s for reflex-takktile on 2 cores")
 
 

@@ -647,3 +647,103 @@ def test_explicit_damping_would_keep_an_euler_step_stable(hand_name):
     print(f"{hand_name}: largest dt * b / lambda = {worst:.3f} (explicit bound 2)")
     assert math.isfinite(worst)
     assert worst < 1.0
+
+
+@pytest.mark.parametrize(
+    ("catalogue", "hand_name", "objects"),
+    [
+        ("xia2021-objects", "reflex-takktile", [2, 6, 9, 11, 18, 21]),
+        ("beams-table1", "soft-gripper", None),
+    ],
+)
+def test_grasps_leave_the_shared_approach_before_their_hand_first_touches(
+    catalogue, hand_name, objects
+):
+    # The fingers' swing through free space is run once per scene (hapnb.sim.simulate's
+    # _approach), and each grasp takes it over up to the chunk in which its hand may first
+    # touch something. Checked against each grasp run on its own, chunk by chunk as the
+    # simulator runs it: no hand contact in any step before the grasp leaves the approach,
+    # and the approach's state there is the grasp's own, to rounding.
+    import mujoco
+    from mujoco import rollout
+
+    from hapnb.sim.hands import get_hand
+    from hapnb.sim.scene import DT, build_scene
+    from hapnb.sim.simulate import _STATE, SETTLE_CHUNK, _approach, _GraspSetup
+
+    cat = load_catalogue(catalogue)
+    hand = get_hand(hand_name)
+    chunk = round(SETTLE_CHUNK / DT)
+    rng = np.random.default_rng(3)
+    ids = objects or [o.id for o in cat.objects]
+    control_spec = (
+        mujoco.mjtState.mjSTATE_CTRL
+        | mujoco.mjtState.mjSTATE_MOCAP_POS
+        | mujoco.mjtState.mjSTATE_MOCAP_QUAT
+    )
+    skipped, diffs, margins, taken = [], [], [], []
+    for object_id in ids:
+        scene = build_scene(cat, object_id, hand)
+        model = scene.model
+        data = mujoco.MjData(model)
+        n = len(cat.poses)
+        height_index = np.array([p.height_index for p in cat.poses])
+        angle = np.array([p.angle for p in cat.poses]) + rng.uniform(-20, 20, n)
+        offset = rng.normal(0.0, 3.0, (n, 2))
+        setup = _GraspSetup.of(scene, cat, data, height_index, angle, offset)
+        approach = _approach(
+            scene, [data], setup.state0, setup.ctrl, setup.mocap_pos, setup.mocap_quat
+        )
+        nq, nv = model.nq, model.nv
+        for i in range(n):
+            leave = approach.first[i] if approach.first[i] >= 0 else len(approach.boundaries)
+            # The grasp's own course, chunk by chunk (zero warm start at each chunk's start).
+            state, states = setup.state0.copy(), [setup.state0.copy()]
+            for c in range(leave + 1):
+                start, stop = c * chunk, min((c + 1) * chunk, len(setup.ctrl))
+                if start >= stop:
+                    break
+                control = np.empty((1, stop - start, model.nu + 7))
+                control[0, :, : model.nu] = setup.ctrl[start:stop]
+                control[0, :, model.nu : model.nu + 3] = setup.mocap_pos[i]
+                control[0, :, model.nu + 3 :] = setup.mocap_quat[i]
+                out, _ = rollout.rollout(
+                    model,
+                    data,
+                    state[None],
+                    control,
+                    control_spec=control_spec,
+                    nstep=stop - start,
+                    initial_warmstart=np.zeros((1, nv)),
+                )
+                states.extend(out[0])
+                state = out[0, -1]
+            # The first state whose positions give a contact of the hand.
+            touch = len(states)
+            for k, s in enumerate(states):
+                mujoco.mj_setState(model, data, s, _STATE)
+                data.mocap_pos[scene.mocap_id] = setup.mocap_pos[i]
+                data.mocap_quat[scene.mocap_id] = setup.mocap_quat[i]
+                mujoco.mj_kinematics(model, data)
+                mujoco.mj_collision(model, data)
+                if np.isin(data.contact.geom[: data.ncon], scene.hand_geoms).any():
+                    touch = k
+                    break
+            assert touch >= leave * chunk, (object_id, i, touch, leave * chunk)
+            if approach.first[i] >= 0:
+                shared = approach.boundaries[leave].final[0]
+                own = states[leave * chunk]
+                diffs.append(np.abs(shared[1 : 1 + nq + nv] - own[1 : 1 + nq + nv]).max())
+                taken.append(leave * chunk)
+                margins.append(touch - leave * chunk)
+            else:
+                skipped.append(i)
+    margins = np.array(margins)
+    print(
+        f"{hand_name}: {len(margins) + len(skipped)} grasps; {len(skipped)} never touch (the "
+        f"approach's end is theirs); the others take {np.mean(taken):.1f} steps from the "
+        f"approach, and touch {margins.mean():.1f} steps after leaving it (the least "
+        f"{margins.min()}); largest state difference where they leave {max(diffs):.1e}"
+    )
+    assert max(diffs) < 1e-9
+    assert margins.mean() < 2 * chunk  # it does take the swing over, not step 0 every time
