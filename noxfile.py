@@ -34,7 +34,8 @@ def _install(session: nox.Session, *groups: str) -> None:
 @nox.session
 def reproduce(session: nox.Session) -> None:
     """Run every notebook through papermill, write results and figures, build the PDFs."""
-    _install(session, "notebooks", "report")
+    # The pins last: the numerical libraries at the versions the reports were made with.
+    _install(session, "notebooks", "report", "reproduce-pins")
     # Simulated datasets are cached by a hash of all their inputs (hapnb.sim.cache).
     cache = Path(__file__).parent / "data" / "interim" / "sim-cache"
     session.run(
