@@ -1,7 +1,7 @@
 """How far the simulated predictions move from one realisation of the simulated data to another.
 
-``python -m hapnb.objects.prediction_spread`` repeats notebook 05's chain with other seeds:
-the dataset (10 repeats of every object and pose under ``DATASET_NOISE``), the describer
+``python -m hapnb.objects.prediction_spread`` repeats notebook 05's chain
+(:func:`hapnb.objects.scenario2.run_scenario2`) with other seeds: the dataset (10 repeats of every object and pose under ``DATASET_NOISE``), the describer
 (elbow, raised to unique descriptions, K up to 80, columns that are mostly noise left
 out), and Scenario 2 at ±20° (a bank of 50 grasps per object and pose, 100 trials per
 object, Algorithm 1 with hard elimination). Realisation r takes the seeds ``1 + 10 r``
@@ -18,25 +18,13 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import pandas as pd
 
 from hapnb.io.published import load_published_labels
-from hapnb.objects.scenario2 import (
-    ClusterBank,
-    compare_descriptions,
-    round_objects,
-    scenario2_summary,
-    scenario2_tables,
-)
+from hapnb.objects.scenario2 import compare_descriptions, run_scenario2
 from hapnb.paths import ProjectPaths
 from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
-from hapnb.sim import simulate_grasps
-from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
-from hapnb.strategies.descriptions import GraspDescriber
-from hapnb.strategies.evaluation import efficiency_evaluation, exact_measure
-from hapnb.strategies.policies import IGPolicy
 
 __all__ = ["prediction_spread"]
 
@@ -50,33 +38,18 @@ def _realisation(
     dataset_seed, bank_seed, trial_seed = (
         p[k] + 10 * r for k in ("dataset_seed", "bank_seed", "trial_seed")
     )
-    grasps = simulate_grasps(
-        "xia2021-objects",
-        "reflex-takktile",
+    chain = run_scenario2(
         repeats=p["repeats"],
-        noise=DATASET_NOISE,
-        seed=dataset_seed,
-    )
-    describer = GraspDescriber(
-        unique_descriptions=True,
-        k_range=(2, p["k_max"]),
+        k_max=p["k_max"],
         max_noise_share=p["max_noise_share"],
-        random_state=dataset_seed,
+        bank_size=p["bank_size"],
+        n_trials=p["n_trials"],
+        dataset_seed=dataset_seed,
+        bank_seed=bank_seed,
+        trial_seed=trial_seed,
         progress=False,
-    ).fit(grasps)
-    labels = describer.descriptions_.to_numpy()
-    rng = np.random.default_rng(trial_seed)
-    without = efficiency_evaluation(
-        labels,
-        exact_measure(labels),
-        IGPolicy(labels),
-        1,
-        rng,
-        object_names=list(describer.descriptions_.index),
-    )[["object", "grasps"]]
-    bank = ClusterBank.simulate(describer, SCENARIO2_NOISE, p["bank_size"], seed=bank_seed)
-    accuracy, efficiency = scenario2_tables(describer, bank, p["n_trials"], rng)
-    summary = scenario2_summary(accuracy, efficiency, without, round_objects())
+    )
+    describer, summary = chain.describer, chain.summary
     return {
         "realisation": r,
         "dataset_seed": dataset_seed,
@@ -85,7 +58,7 @@ def _realisation(
         "adjusted_rand_index": compare_descriptions(published, describer.descriptions_)[
             "adjusted_rand_index"
         ],
-        "bank_agreement": float(bank.agreement(describer.descriptions_).to_numpy().mean()),
+        "bank_agreement": summary["bank_agreement"],
         "correct": summary["overall_correct"],
         "mean_grasps": summary["mean_grasps"],
         "mean_grasps_without": summary["mean_grasps_without"],

@@ -29,19 +29,23 @@ from sklearn.metrics import adjusted_rand_score
 
 from hapnb.io.paper_values import load_paper_values
 from hapnb.sim import Noise, load_catalogue, simulate_grasps
+from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
 from hapnb.stats import wilson_interval
 from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import (
     BankDraws,
     accuracy_evaluation,
     efficiency_evaluation,
+    exact_measure,
 )
 from hapnb.strategies.policies import IGPolicy
 
 __all__ = [
     "ClusterBank",
+    "Scenario2Run",
     "compare_descriptions",
     "round_objects",
+    "run_scenario2",
     "scenario2_summary",
     "scenario2_tables",
 ]
@@ -312,3 +316,95 @@ def compare_descriptions(published: pd.DataFrame, simulated: pd.DataFrame) -> di
         "same_pose_pattern": [_plain(o) for o in same],
         "different_pose_pattern": [_plain(o) for o in different],
     }
+
+
+@dataclass(frozen=True)
+class Scenario2Run:
+    """Everything :func:`run_scenario2` makes, from the simulated dataset to the summary.
+
+    Attributes
+    ----------
+    grasps : DataFrame
+        The simulated dataset (tidy grasp frame).
+    describer : GraspDescriber
+        Fitted on it: the simulated Table 1.
+    without : DataFrame
+        ``object`` and ``grasps``: Algorithm 1 with exact measurements (Scenario 1).
+    bank : ClusterBank
+        The noisy grasps Scenario 2 draws from.
+    accuracy, efficiency : DataFrame
+        Figures 7 and 8 (:func:`scenario2_tables`).
+    summary : dict
+        :func:`scenario2_summary`, with ``bank_size``, ``orientation_error`` and
+        ``bank_agreement`` (the share of bank grasps classified as their cell's description).
+    """
+
+    grasps: pd.DataFrame
+    describer: GraspDescriber
+    without: pd.DataFrame
+    bank: ClusterBank
+    accuracy: pd.DataFrame
+    efficiency: pd.DataFrame
+    summary: dict[str, Any]
+
+
+def run_scenario2(
+    *,
+    repeats: int,
+    k_max: int,
+    max_noise_share: float,
+    bank_size: int,
+    n_trials: int,
+    dataset_seed: int,
+    bank_seed: int,
+    trial_seed: int,
+    progress: bool = True,
+) -> Scenario2Run:
+    """Notebook 05's chain: the simulated dataset, its Table 1, and Scenario 2 at +-20 degrees.
+
+    The dataset is ``repeats`` grasps of every object and pose under
+    :data:`~hapnb.sim.defaults.DATASET_NOISE`; the describer raises the elbow's K to unique
+    descriptions, tries K up to ``k_max`` and leaves out columns whose repeat variance is
+    more than ``max_noise_share`` of their variance (1 or more keeps every column, as the
+    paper does). Scenario 2 draws from a bank of ``bank_size`` grasps per object and pose
+    under :data:`~hapnb.sim.defaults.SCENARIO2_NOISE`, ``n_trials`` trials per object, with
+    Algorithm 1 and hard elimination. One generator seeded with ``trial_seed`` drives the
+    exact run and then Scenario 2. :mod:`hapnb.objects.prediction_spread` runs this chain
+    under other seeds.
+
+    Returns
+    -------
+    Scenario2Run
+    """
+    grasps = simulate_grasps(
+        "xia2021-objects",
+        "reflex-takktile",
+        repeats=repeats,
+        noise=DATASET_NOISE,
+        seed=dataset_seed,
+    )
+    describer = GraspDescriber(
+        unique_descriptions=True,
+        k_range=(2, k_max),
+        max_noise_share=None if max_noise_share >= 1 else max_noise_share,
+        random_state=dataset_seed,
+        progress=progress,
+    ).fit(grasps)
+    descriptions = describer.descriptions_
+    labels = descriptions.to_numpy()
+    rng = np.random.default_rng(trial_seed)
+    without = efficiency_evaluation(
+        labels,
+        exact_measure(labels),
+        IGPolicy(labels),
+        1,
+        rng,
+        object_names=list(descriptions.index),
+    )[["object", "grasps"]]
+    bank = ClusterBank.simulate(describer, SCENARIO2_NOISE, bank_size, seed=bank_seed)
+    accuracy, efficiency = scenario2_tables(describer, bank, n_trials, rng)
+    summary = scenario2_summary(accuracy, efficiency, without, round_objects())
+    summary["bank_size"] = bank_size
+    summary["orientation_error"] = SCENARIO2_NOISE.orientation_error
+    summary["bank_agreement"] = float(bank.agreement(descriptions).to_numpy().mean())
+    return Scenario2Run(grasps, describer, without, bank, accuracy, efficiency, summary)
