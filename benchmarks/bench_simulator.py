@@ -28,7 +28,10 @@ def rate(catalogue: str, hand: str | Hand, repeats: int, threads: int) -> float:
     """Grasps per second of one full dataset."""
     noise = Noise(orientation_error=20, sensor_noise=0.5, encoder_noise=0.3)
     start = time.perf_counter()
-    frame = simulate_grasps(catalogue, hand, repeats=repeats, noise=noise, n_threads=threads)
+    # cache=False: a cached batch (HAPNB_SIM_CACHE) would time the cache, not the physics.
+    frame = simulate_grasps(
+        catalogue, hand, repeats=repeats, noise=noise, n_threads=threads, cache=False
+    )
     return len(frame) / (time.perf_counter() - start)
 
 

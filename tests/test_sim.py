@@ -737,6 +737,10 @@ def test_grasps_leave_the_shared_approach_before_their_hand_first_touches(
                 taken.append(leave * chunk)
                 margins.append(touch - leave * chunk)
             else:
+                # It never leaves: its end is the approach's, which must be its own too.
+                end = approach.end
+                own = states[int(end.steps[0])]
+                diffs.append(np.abs(end.final[0][1 : 1 + nq + nv] - own[1 : 1 + nq + nv]).max())
                 skipped.append(i)
     margins = np.array(margins)
     print(
@@ -747,3 +751,25 @@ def test_grasps_leave_the_shared_approach_before_their_hand_first_touches(
     )
     assert max(diffs) < 1e-9
     assert margins.mean() < 2 * chunk  # it does take the swing over, not step 0 every time
+
+
+def test_an_approach_whose_last_chunk_is_one_step_is_shared_too():
+    # A hand whose close and settle times leave a last chunk of one step (61 steps of 4 ms):
+    # the shared approach measures that chunk's travel from its first state alone.
+    import dataclasses
+
+    from hapnb.sim.hands import get_hand
+    from hapnb.sim.simulate import settle_grasps
+
+    hand = dataclasses.replace(get_hand("soft-gripper"), close_time=0.2, settle_time=0.044)
+    cat = load_catalogue("xia2021-objects")
+    heights = np.array([p.height_index for p in cat.poses])
+    angles = np.array([p.angle for p in cat.poses])
+    runs = [
+        settle_grasps(cat, hand, 11, heights, angles, np.zeros((len(angles), 2)), share_approach=s)
+        for s in (True, False)
+    ]
+    difference = np.abs(runs[0].qpos - runs[1].qpos).max()
+    print(f"61-step grasps, shared against unshared: largest joint difference {difference:.1e}")
+    assert np.array_equal(runs[0].duration_s, runs[1].duration_s)
+    assert difference < 1e-6

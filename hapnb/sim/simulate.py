@@ -445,8 +445,9 @@ def _travel(
     Returns
     -------
     moved : ndarray of shape (ngeom,)
-    floor : float
-        The least height of a hand geom over those states, relative to the mount (m).
+    lowest : float
+        The least height over those states of a hand geom that can touch the table (the
+        mount's are static), relative to the mount, m.
     """
     model = scene.model
     nq = model.nq
@@ -456,7 +457,8 @@ def _travel(
     shift = np.linalg.norm(pos[1:] - pos[0], axis=-1)  # (k, ngeom)
     relative = np.einsum("gji,kgjl->kgil", mat[0], mat[1:])
     cos = np.clip((np.trace(relative, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
-    moved = (shift + np.arccos(cos) * model.geom_rbound[None, :]).max(axis=0)
+    # initial=0: a chunk of one step has no states but its first.
+    moved = (shift + np.arccos(cos) * model.geom_rbound[None, :]).max(axis=0, initial=0.0)
     # The lowest point of a box or cylinder (the hands' geoms) over the plane z = 0; the
     # geoms of the mount are static, and MuJoCo collides no static geom with the table.
     size = model.geom_size[moving]
@@ -518,6 +520,8 @@ def _touching(
     ndarray of bool, shape (len(mocap_pos),)
     """
     model = scene.model
+    if len(mocap_quat) and np.abs(mocap_quat[:, 1:3]).max() > 1e-12:
+        raise ValueError("the approach is shared only by mounts turned about the vertical")
     hand = scene.hand_geoms
     others = scene.object_geoms
     static = _static_geoms(model)
@@ -572,8 +576,8 @@ def _approach(
     free space and the object settles on the table as they would with the hand anywhere
     else: without a contact, MuJoCo's equations of the two do not couple, and the mount's
     pose only turns and shifts the hand. So every grasp of a scene follows this course up
-    to its first touch, to the rounding of the same arithmetic in another frame (1e-13 of
-    the state), and leaves it at the start of the first chunk over which it may touch
+    to its first touch, to the rounding of the same arithmetic in another frame (a few
+    1e-13 of the state), and leaves it at the start of the first chunk over which it may touch
     (:func:`_touching`).
     """
     model = scene.model
