@@ -150,14 +150,14 @@ def _report_speeds(name, frame, diag):
 def test_fingers_settle_by_the_end_of_every_object_grasp(xia):
     # Fingers stop only on contact at the torque limit or at a joint limit, and they do stop:
     # every joint of every finger turns slower than the settle threshold at the end.
-    from hapnb.sim.simulate import SETTLE_SPEED
+    from hapnb.sim.settling import SETTLE_SPEED
 
     speeds = _report_speeds("objects", *xia)
     assert speeds.max() < SETTLE_SPEED
 
 
 def test_fingers_settle_by_the_end_of_every_beam_grasp(beams_diag):
-    from hapnb.sim.simulate import SETTLE_SPEED
+    from hapnb.sim.settling import SETTLE_SPEED
 
     speeds = _report_speeds("beams", *beams_diag)
     assert speeds.max() < SETTLE_SPEED
@@ -526,7 +526,7 @@ def test_settle_window_is_the_trailing_mean_across_chunks():
 
     from hapnb.sim.hands import get_hand
     from hapnb.sim.scene import build_scene
-    from hapnb.sim.simulate import SETTLE_HOLD, SETTLE_OBJECT_SPEED, _settled_steps
+    from hapnb.sim.settling import SETTLE_HOLD, SETTLE_OBJECT_SPEED, _settled_steps
 
     scene = build_scene(load_catalogue("xia2021-objects"), 6, get_hand("reflex-takktile"))
     model = scene.model
@@ -659,7 +659,7 @@ def test_explicit_damping_would_keep_an_euler_step_stable(hand_name):
 def test_grasps_leave_the_shared_approach_before_their_hand_first_touches(
     catalogue, hand_name, objects
 ):
-    # The fingers' swing through free space is run once per scene (hapnb.sim.simulate's
+    # The fingers' swing through free space is run once per scene (hapnb.sim.settling's
     # _approach), and each grasp takes it over up to the chunk in which its hand may first
     # touch something. Checked against each grasp run on its own, chunk by chunk as the
     # simulator runs it: no hand contact in any step before the grasp leaves the approach,
@@ -669,7 +669,8 @@ def test_grasps_leave_the_shared_approach_before_their_hand_first_touches(
 
     from hapnb.sim.hands import get_hand
     from hapnb.sim.scene import DT, build_scene
-    from hapnb.sim.simulate import _STATE, SETTLE_CHUNK, _approach, _GraspSetup
+    from hapnb.sim.settling import _STATE, SETTLE_CHUNK, _approach
+    from hapnb.sim.simulate import _GraspSetup
 
     cat = load_catalogue(catalogue)
     hand = get_hand(hand_name)

@@ -10,6 +10,7 @@ measurements takes them from here, and every figure made from them says so.
 * :mod:`~hapnb.sim.scene`: MuJoCo scenes built with ``MjSpec``;
 * :mod:`~hapnb.sim.sensors`: TakkTile and FSR models;
 * :mod:`~hapnb.sim.noise`: :class:`Noise`, every uncertainty of a grasp;
+* :mod:`~hapnb.sim.settling`: grasps rolled out in chunks until still, their free swing shared;
 * :mod:`~hapnb.sim.simulate`: :func:`simulate_grasps`, batches through ``mujoco.rollout``;
 * :mod:`~hapnb.sim.cache`: simulated datasets cached on disk by a hash of their inputs;
 * :mod:`~hapnb.sim.checks`: the physics checks the reports print;

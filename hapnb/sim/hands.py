@@ -107,7 +107,7 @@ class Hand:
         Duration of the closing ramp (from the open pose to every joint at its upper
         limit) and the longest hold after it, s. The ramp sets the speed at which the
         fingers reach the object; a grasp ends as soon as it has settled
-        (:data:`hapnb.sim.simulate.SETTLE_SPEED`), at the latest when the hold is over.
+        (:data:`hapnb.sim.settling.SETTLE_SPEED`), at the latest when the hold is over.
     link_mass : float
         Mass of one link, kg.
     skin_stiffness : float
@@ -254,7 +254,7 @@ def soft_gripper() -> Hand:
     on a beam corner bounced in a limit cycle (pushed out by the contact, it lost it and
     the servo snapped it back within a step), in 30 of the 324 grasps and at up to
     1.8 rad/s when the hold ran out. 1e-5, 1e-4 and 1e-3 were tried: 30, 0 and 2 grasps
-    still moving faster than :data:`hapnb.sim.simulate.SETTLE_SPEED` at their end; 1e-4
+    still moving faster than :data:`hapnb.sim.settling.SETTLE_SPEED` at their end; 1e-4
     is the smallest with none.
     """
     p1 = Link(30.0, (6.0, 15.0, 24.0), 0.0, (-20.0, 90.0), "proximal")
