@@ -207,3 +207,26 @@ def test_notebook_parameters_are_the_notebooks_defaults_under_the_pipelines_valu
     assert chain["max_noise_share"] == 0.5
     with pytest.raises(ValueError, match="no notebook"):
         notebook_parameters(paths, "08-comparison-object.ipynb")
+
+
+def test_sweep_seeds_are_the_seeds_the_sweep_gives_its_banks_and_settings(monkeypatch):
+    # The training curve reruns one setting of notebook 08's sweep with sweep_seeds; a
+    # setting's draws are the sweep's only if these are the seeds the sweep really uses.
+    from hapnb.objects import comparison
+
+    seen = []
+
+    def task(name, _noise, seed, *, bank_seed, **_kwargs):
+        seen.append((name, seed, bank_seed))
+        return []
+
+    monkeypatch.setattr(comparison, "_setting_task", task)
+    settings = [(name, None) for name in "abcde"]
+    comparison.sweep(
+        settings, None, None, None, bank_size=1, n_trials=1, seed=11, n_jobs=1, progress=False
+    )
+    bank_seed, trial_seeds = comparison.sweep_seeds(11, len(settings))
+    assert seen == [(n, s, bank_seed) for n, s in zip("abcde", trial_seeds, strict=True)]
+    assert len(set(trial_seeds) | {bank_seed}) == len(settings) + 1
+    # Setting k's seed does not depend on how many settings follow it.
+    assert comparison.sweep_seeds(11, 2) == (bank_seed, trial_seeds[:2])

@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from hapnb.objects.scenario2 import ClusterBank
+from hapnb.objects.scenario2 import ClusterBank, simulated_dataset
 from hapnb.seeds import child_seeds
 from hapnb.sim import Noise
 from hapnb.strategies.descriptions import GraspDescriber
@@ -56,12 +56,15 @@ __all__ = [
     "CONFIDENCE",
     "LIDSTONE_ALPHA",
     "OBJECT_STRATEGIES",
+    "ComparisonDataset",
     "ObjectSetting",
+    "comparison_dataset",
     "evaluate_pair",
     "expected_features",
     "gap_to_optimum",
     "object_setting",
     "sweep",
+    "sweep_seeds",
 ]
 
 #: (policy, identifier) pairs compared on the objects; the first is the paper's method.
@@ -90,6 +93,42 @@ CONFIDENCE = 0.999
 BUDGET = 60
 #: The earlier measurement model's pseudo-count (identifier ``"Bayes, Lidstone"``).
 LIDSTONE_ALPHA = 0.5
+
+
+@dataclass(frozen=True)
+class ComparisonDataset:
+    """The comparison's dataset: the grasps, their descriptions and the Bayesian codebook.
+
+    Attributes
+    ----------
+    grasps : DataFrame
+        The simulated dataset (tidy, one row per grasp).
+    describer : GraspDescriber
+        Fitted with the elbow's K raised to unique descriptions: the descriptions and the
+        clusters hard elimination uses.
+    codebook : GraspDescriber
+        The finer K-means codebook through which the Bayesian identifier observes grasps.
+    """
+
+    grasps: pd.DataFrame
+    describer: GraspDescriber
+    codebook: GraspDescriber
+
+
+def comparison_dataset(
+    *, repeats: int, codebook_k: int, dataset_seed: int, progress: bool = False
+) -> ComparisonDataset:
+    """Notebook 08's dataset, descriptions and codebook, from its parameters.
+
+    The dataset is :func:`hapnb.objects.scenario2.simulated_dataset` (notebook 05's), drawn
+    with ``dataset_seed``, which also seeds both K-means fits; the codebook has ``codebook_k`` clusters. Notebook 08 and
+    :mod:`hapnb.objects.training_curve` both build their data here.
+    """
+    grasps = simulated_dataset(repeats=repeats, seed=dataset_seed)
+    kwargs = {"random_state": dataset_seed, "progress": progress}
+    describer = GraspDescriber(unique_descriptions=True, **kwargs).fit(grasps)
+    codebook = GraspDescriber(n_clusters=codebook_k, **kwargs).fit(grasps)
+    return ComparisonDataset(grasps, describer, codebook)
 
 
 @dataclass
@@ -322,7 +361,7 @@ def sweep(
     return sweep_settings(
         _setting_task,
         settings,
-        trial_root,
+        trial_root,  # setting k's trials: child k (sweep_seeds)
         desc="uncertainty settings",
         n_jobs=n_jobs,
         progress=progress,
@@ -335,6 +374,17 @@ def sweep(
         strategies=strategies,
         main_in=main_in,
     )
+
+
+def sweep_seeds(seed: int, n_settings: int) -> tuple[int, list[int]]:
+    """The seeds :func:`sweep` derives from ``seed``: the banks' seed and each setting's trials'.
+
+    Setting k of a sweep of ``n_settings`` runs its trials with the k-th of the returned
+    list (:func:`hapnb.strategies.evaluation.sweep_settings` spawns them from the second
+    child of ``seed``), so one setting can be rerun on its own with the sweep's draws.
+    """
+    bank_seed, trial_root = child_seeds(seed, 2)
+    return bank_seed, child_seeds(trial_root, n_settings)
 
 
 def gap_to_optimum(

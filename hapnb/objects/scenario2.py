@@ -48,6 +48,7 @@ __all__ = [
     "run_scenario2",
     "scenario2_summary",
     "scenario2_tables",
+    "simulated_dataset",
 ]
 
 
@@ -318,6 +319,17 @@ def compare_descriptions(published: pd.DataFrame, simulated: pd.DataFrame) -> di
     }
 
 
+def simulated_dataset(*, repeats: int, seed: int) -> pd.DataFrame:
+    """The simulated dataset of notebooks 05 and 08: every object and pose of the catalogue.
+
+    ``repeats`` grasps of each (object, pose) of ``xia2021-objects`` by the ReFlex under
+    :data:`~hapnb.sim.defaults.DATASET_NOISE`, drawn with ``seed``.
+    """
+    return simulate_grasps(
+        "xia2021-objects", "reflex-takktile", repeats=repeats, noise=DATASET_NOISE, seed=seed
+    )
+
+
 @dataclass(frozen=True)
 class Scenario2Run:
     """Everything :func:`run_scenario2` makes, from the simulated dataset to the summary.
@@ -376,13 +388,7 @@ def run_scenario2(
     -------
     Scenario2Run
     """
-    grasps = simulate_grasps(
-        "xia2021-objects",
-        "reflex-takktile",
-        repeats=repeats,
-        noise=DATASET_NOISE,
-        seed=dataset_seed,
-    )
+    grasps = simulated_dataset(repeats=repeats, seed=dataset_seed)
     describer = GraspDescriber(
         unique_descriptions=True,
         k_range=(2, k_max),

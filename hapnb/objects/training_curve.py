@@ -19,14 +19,11 @@ from dataclasses import replace
 
 import pandas as pd
 
-from hapnb.objects.comparison import evaluate_pair, object_setting
+from hapnb.objects.comparison import comparison_dataset, evaluate_pair, object_setting, sweep_seeds
 from hapnb.paths import ProjectPaths
 from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
-from hapnb.seeds import child_seeds
-from hapnb.sim import simulate_grasps
 from hapnb.sim.defaults import DATASET_NOISE
-from hapnb.strategies.descriptions import GraspDescriber
 
 __all__ = ["training_curve"]
 
@@ -66,27 +63,20 @@ def training_curve(
     levels = list(sweep["orientation_levels"])
     if orientation_error not in levels:
         raise ValueError(f"orientation_error must be one of {levels}; got {orientation_error!r}")
-    n_settings = len(levels) + len(sweep["sensor_levels"])
-    grasps = simulate_grasps(
-        "xia2021-objects",
-        "reflex-takktile",
-        repeats=sweep["repeats"],
-        noise=DATASET_NOISE,
-        seed=sweep["dataset_seed"],
+    data = comparison_dataset(
+        repeats=sweep["repeats"], codebook_k=sweep["codebook_k"], dataset_seed=sweep["dataset_seed"]
     )
-    kwargs = {"random_state": sweep["dataset_seed"], "progress": False}
-    describer = GraspDescriber(unique_descriptions=True, **kwargs).fit(grasps)
-    codebook = GraspDescriber(n_clusters=sweep["codebook_k"], **kwargs).fit(grasps)
-    bank_seed, trial_root = child_seeds(sweep["seed"], 2)
-    trial_seed = child_seeds(trial_root, n_settings)[levels.index(orientation_error)]
+    n_settings = len(levels) + len(sweep["sensor_levels"])
+    bank_seed, trial_seeds = sweep_seeds(sweep["seed"], n_settings)
+    trial_seed = trial_seeds[levels.index(orientation_error)]
     noise = replace(DATASET_NOISE, orientation_error=orientation_error)
     rows = []
     for size in sizes:
         setting = object_setting(
             f"{orientation_error:g}°",
-            describer,
-            codebook,
-            grasps,
+            data.describer,
+            data.codebook,
+            data.grasps,
             noise,
             bank_size=sweep["bank_size"],
             seed=bank_seed,
