@@ -344,6 +344,12 @@ def test_cost_table_holds_every_move_after_every_action():
     # row 0: the first move; row p + 1: after action p
     assert table.tolist() == [[1, 2, 3], [1, 2, 3], [11, 12, 13], [21, 22, 23]]
     assert cost_table(None, 2).tolist() == [[1, 1], [1, 1], [1, 1]]
+    from hapnb.strategies.policies import costs_after
+
+    # The first move (None or -1) and the moves after action 1; rows for several at once.
+    assert costs_after(table, None).tolist() == costs_after(table, -1).tolist() == [1, 2, 3]
+    assert costs_after(table, 1).tolist() == [11, 12, 13]
+    assert costs_after(table, [2, -1]).tolist() == [[21, 22, 23], [1, 2, 3]]
 
 
 # --- spread (kernel) smoothing of the learnt likelihood ----------------------------------------

@@ -45,7 +45,7 @@ import numpy.typing as npt
 
 from hapnb.strategies.gains import InformationGain, encode_labels
 from hapnb.strategies.identifiers import log_normalised
-from hapnb.strategies.policies import EIGPolicy, cost_table
+from hapnb.strategies.policies import EIGPolicy, cost_table, costs_after
 from hapnb.strategies.protocols import Identifier, Policy
 from hapnb.strategies.references import (
     OptimalPolicy,
@@ -412,7 +412,7 @@ class SampledRolloutPolicy:
 
     def _costs(self, prev: np.ndarray) -> np.ndarray:
         """Cost of every action after each of ``prev`` (-1: none yet): shape (m, n_actions)."""
-        return self._cost_table[np.asarray(prev) + 1]
+        return costs_after(self._cost_table, prev)
 
     def _gains(self, posts: np.ndarray, gain: InformationGain, prev: np.ndarray) -> np.ndarray:
         """The base policy's expected information gain per unit cost, one row per belief.

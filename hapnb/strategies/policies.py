@@ -28,7 +28,15 @@ from hapnb.strategies.gains import (
 from hapnb.strategies.protocols import Identifier, Memoryless, Policy
 from hapnb.strategies.ties import first_best
 
-__all__ = ["EIGPolicy", "IGPolicy", "RandomPolicy", "StartAt", "VariancePolicy", "cost_table"]
+__all__ = [
+    "EIGPolicy",
+    "IGPolicy",
+    "RandomPolicy",
+    "StartAt",
+    "VariancePolicy",
+    "cost_table",
+    "costs_after",
+]
 
 
 def cost_table(cost: Callable[[int | None, int], float] | None, n_actions: int) -> np.ndarray:
@@ -42,6 +50,17 @@ def cost_table(cost: Callable[[int | None, int], float] | None, n_actions: int) 
     return np.array(
         [[float(cost(p, a)) for a in range(n_actions)] for p in [None, *range(n_actions)]]
     )
+
+
+def costs_after(table: np.ndarray, previous: int | npt.ArrayLike | None) -> np.ndarray:
+    """The rows of a :func:`cost_table` for the moves after ``previous``.
+
+    ``previous`` is one action, or an array of them (one row each); None or -1 stands for
+    the first move.
+    """
+    if previous is None:
+        return table[0]
+    return table[np.asarray(previous) + 1]
 
 
 @dataclass
@@ -132,7 +151,7 @@ class EIGPolicy:
             assert self._gain is not None
             gain = self._gain(identifier.belief())
         if self._costs is not None:
-            gain = gain / self._costs[0 if self.last is None else self.last + 1]
+            gain = gain / costs_after(self._costs, self.last)
         return gain
 
     def choose(
