@@ -25,6 +25,7 @@ from matplotlib.figure import Figure
 from sklearn.ensemble import RandomForestClassifier
 
 from hapnb.beams.dataset import AOA_STEP, BeamDataset, wrap_angle
+from hapnb.figures import add_source
 from hapnb.sim.catalogue import load_catalogue
 from hapnb.sim.hands import get_hand
 from hapnb.sim.simulate import settle_grasps
@@ -183,11 +184,5 @@ def plot_tactile_patterns(
             0.5, 0.5, "no confusion of these kinds", ha="center", transform=axes[0].transAxes
         )
     fig.suptitle(title, fontsize=9)
-    fig.text(
-        0.01,
-        0.002,
-        "Data: hapnb MuJoCo simulator (not the paper's measurements)",
-        fontsize=7,
-        color="0.35",
-    )
+    add_source(fig, "Data: hapnb MuJoCo simulator (not the paper's measurements)")
     return fig

@@ -10,6 +10,7 @@ from matplotlib.patches import Rectangle
 from hapnb.beams.confusions import CAUSES
 from hapnb.beams.dataset import AOA_STEP, BeamDataset
 from hapnb.beams.method import GlanceTrace
+from hapnb.figures import add_source
 
 __all__ = ["plot_case_study", "plot_confusion"]
 
@@ -91,14 +92,11 @@ def plot_confusion(
     ax.set_xlabel("predicted beam-angle pair (AoA -170 ... 180 within each beam)")
     ax.set_ylabel("true beam-angle pair")
     ax.set_title(title, fontsize=9)
-    fig.text(
-        0.01,
-        0.003,
+    add_source(
+        fig,
         _SOURCE + "; black: a test grasp predicted there; red outlines: repeated AoAs of\n"
         "symmetric beams; filled: confusions by cause (red symmetric repeat, green "
         "insufficient contact, blue shared portion)",
-        fontsize=7,
-        color="0.35",
     )
     return fig
 
@@ -166,5 +164,5 @@ def plot_case_study(run: GlanceTrace, tau: float, *, title: str, top: int = 8) -
                 transform=ax.transAxes,
             )
     fig.suptitle(title, fontsize=10)
-    fig.text(0.01, 0.003, _SOURCE, fontsize=7, color="0.35")
+    add_source(fig, _SOURCE)
     return fig

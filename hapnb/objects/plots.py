@@ -15,6 +15,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from hapnb.figures import add_source, plain_log_ticks
+
 __all__ = [
     "plot_accuracy",
     "plot_gain_heatmap",
@@ -23,10 +25,6 @@ __all__ = [
     "plot_inertia_curve",
     "plot_label_heatmap",
 ]
-
-
-def _add_source(fig: Figure, source: str) -> None:
-    fig.text(0.01, 0.005, source, ha="left", va="bottom", fontsize=7, color="0.35")
 
 
 def _cell_text_colours(rgba: np.ndarray) -> np.ndarray:
@@ -82,7 +80,7 @@ def plot_label_heatmap(
     ax.set_xlabel("pose")
     ax.set_ylabel("object")
     ax.set_title(title)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig
 
 
@@ -132,7 +130,7 @@ def plot_gain_heatmap(
     ax.set_ylabel("object")
     ax.set_title(title)
     fig.colorbar(image, ax=ax, label="bits", shrink=0.6)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig
 
 
@@ -209,7 +207,7 @@ def plot_grasps_per_object(
     ax.set_title(title)
     fig.legend(fontsize=8, loc="outside right upper", frameon=False)
     ax.grid(axis="y", alpha=0.3)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig
 
 
@@ -262,7 +260,7 @@ def plot_inertia_curve(
     ax.set_title(title)
     ax.legend(fontsize=8, frameon=False)
     ax.grid(alpha=0.3)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig
 
 
@@ -321,7 +319,7 @@ def plot_accuracy(
     ax.set_xlim(-0.6, n - 0.4)
     ax.set_title(title)
     fig.legend(fontsize=8, loc="outside right upper", frameon=False)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig
 
 
@@ -357,7 +355,7 @@ def plot_grasps_with_uncertainty(
         merged["grasps"],
         0.4,
         color="tab:blue",
-        label=f"no uncertainty (mean {merged['grasps'].mean():.2f})",
+        label=f"no uncertainty (mean over objects {merged['grasps'].mean():.2f})",
     )
     mean = merged["mean_grasps"].to_numpy()
     err = np.clip(
@@ -371,7 +369,7 @@ def plot_grasps_with_uncertainty(
         capsize=2,
         color="tab:orange",
         error_kw={"elinewidth": 0.8},
-        label=f"±20° orientation error, mean (mean {mean.mean():.2f})",
+        label=f"±20° orientation error, mean of trials (over objects {mean.mean():.2f})",
     )
     ax.plot(
         x + 0.2,
@@ -384,6 +382,7 @@ def plot_grasps_with_uncertainty(
         label="±20°, median",
     )
     ax.set_yscale("log")
+    plain_log_ticks(ax)
     ax.set_xticks(x, [str(o) for o in merged["object"]])
     ax.set_xlabel("object")
     ax.set_ylabel("grasps to a correct identification (log scale)")
@@ -391,5 +390,5 @@ def plot_grasps_with_uncertainty(
     ax.set_title(title)
     ax.grid(axis="y", alpha=0.3, which="both")
     fig.legend(fontsize=8, loc="outside right upper", frameon=False)
-    _add_source(fig, source)
+    add_source(fig, source)
     return fig

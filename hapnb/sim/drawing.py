@@ -22,6 +22,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from scipy.spatial import ConvexHull
 
+from hapnb.figures import add_source
 from hapnb.io.schema import sensor_columns_of
 
 from .catalogue import Catalogue, load_catalogue
@@ -249,7 +250,7 @@ def plot_grasp_gallery(
         sm = ScalarMappable(cmap="viridis", norm=Normalize(0, vmax))
         fig.colorbar(sm, ax=axes, shrink=0.5, label="force on the pad (N)")
     fig.suptitle(f"{title or 'Simulated grasps'} (red dots: contacts)", fontsize=10)
-    fig.text(0.01, 0.003, SIMULATED, fontsize=7, color="0.4")
+    add_source(fig, SIMULATED, color="0.4")
     return fig
 
 
@@ -271,5 +272,5 @@ def plot_readings_heatmap(frame: pd.DataFrame, *, title: str) -> Figure:
     ax.set_ylabel("pose")
     ax.set_title(title, fontsize=9)
     fig.colorbar(image, ax=ax, label="reading, scaled per sensor (0 = min, 1 = max)")
-    fig.text(0.01, 0.005, SIMULATED, fontsize=7, color="0.35")
+    add_source(fig, SIMULATED)
     return fig

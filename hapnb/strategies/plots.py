@@ -7,6 +7,8 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
+from hapnb.figures import add_source, plain_log_ticks
+
 __all__ = ["plot_comparison", "plot_sweep"]
 
 _SOURCE = "Data: hapnb simulator (not the papers' measurements)"
@@ -84,6 +86,7 @@ def plot_comparison(
     axes[0].set_ylabel("accuracy, first attempt (%)")
     axes[0].set_ylim(0, 105)
     axes[1].set_yscale("log")
+    plain_log_ticks(axes[1])
     axes[1].set_ylabel("grasps to a correct answer (log)")
     fig.legend(
         loc="outside right upper",
@@ -93,7 +96,7 @@ def plot_comparison(
         title_fontsize=7,
     )
     fig.suptitle(title, fontsize=10)
-    fig.text(0.01, 0.005, _SOURCE + "; bars: 95% intervals", fontsize=7, color="0.35")
+    add_source(fig, _SOURCE + "; bars: 95% intervals")
     return fig
 
 
@@ -116,6 +119,7 @@ def plot_sweep(table: pd.DataFrame, *, x: str, xlabel: str, title: str, paper_pa
     axes[0].set_ylabel("accuracy, first attempt (%)")
     axes[0].set_ylim(0, 105)
     axes[1].set_yscale("log")
+    plain_log_ticks(axes[1])
     axes[1].set_ylabel("grasps to a correct answer (log)")
     for ax in axes:
         ax.set_xlabel(xlabel)
@@ -128,5 +132,5 @@ def plot_sweep(table: pd.DataFrame, *, x: str, xlabel: str, title: str, paper_pa
         title_fontsize=7,
     )
     fig.suptitle(title, fontsize=10)
-    fig.text(0.01, 0.005, _SOURCE, fontsize=7, color="0.35")
+    add_source(fig, _SOURCE)
     return fig

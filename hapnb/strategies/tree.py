@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from matplotlib.figure import Figure
 
+from hapnb.figures import add_source
 from hapnb.strategies.identifiers import EliminationIdentifier
 from hapnb.strategies.protocols import Policy
 
@@ -221,11 +222,5 @@ def plot_policy_tree(
     for side in ("left", "right", "bottom", "top"):
         ax.spines[side].set_visible(False)
     ax.set_title(title, fontsize=fontsize + 1)
-    fig.text(
-        0.01,
-        0.005,
-        source + "; on each branch the cluster measured (c<id>)",
-        fontsize=small,
-        color="0.35",
-    )
+    add_source(fig, source + "; on each branch the cluster measured (c<id>)", fontsize=small)
     return fig
