@@ -1,8 +1,8 @@
 """Shared figure conventions: the data-source line clears the axes, log ticks read plainly."""
 
-import matplotlib
+import matplotlib as mpl
 
-matplotlib.use("Agg")
+mpl.use("Agg")
 
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -41,7 +41,8 @@ def test_the_source_line_runs_into_no_axis_label():
         ticks = ax.get_tightbbox(renderer)
         assert box.y1 <= label.y0 + 1e-6, (box, label)
         assert box.y1 <= ticks.y0 + 1e-6
-    assert box.x0 >= 0 and box.y0 >= 0
+    assert box.x0 >= 0
+    assert box.y0 >= 0
 
 
 def test_log_axes_label_plain_numbers():
@@ -51,5 +52,7 @@ def test_log_axes_label_plain_numbers():
     labels = [t.get_text() for t in log_axis.get_yticklabels(minor=True) if t.get_text()]
     labels += [t.get_text() for t in log_axis.get_yticklabels() if t.get_text()]
     # 4 ... 35 grasps: less than two decades, so 10 and some of 4, 6, 20, 30 are labelled
-    assert "10" in labels and {"20", "30"} & set(labels), labels
-    assert not [s for s in labels if "times" in s or "^" in s or "×" in s or "e" in s], labels
+    assert "10" in labels, labels
+    assert {"20", "30"} & set(labels), labels
+    # matplotlib's powers of ten are mathtext: "$\\mathdefault{10^{1}}$", "3\\times10^{0}"
+    assert not [s for s in labels if "$" in s or "^" in s or "e" in s], labels

@@ -230,3 +230,22 @@ def test_sweep_seeds_are_the_seeds_the_sweep_gives_its_banks_and_settings(monkey
     assert len(set(trial_seeds) | {bank_seed}) == len(settings) + 1
     # Setting k's seed does not depend on how many settings follow it.
     assert comparison.sweep_seeds(11, 2) == (bank_seed, trial_seeds[:2])
+
+
+def test_an_unknown_policy_names_itself_and_the_known_ones():
+    from hapnb.objects import comparison
+
+    class Setting:
+        labels = np.zeros((2, 3), dtype=int)
+        expected = likelihood = lidstone = np.full((3, 2, 2), 0.5)
+        confidence = 0.99
+
+    # The sampled rollout plans under a learnt model: hard elimination has none.
+    with pytest.raises(ValueError, match=r"'sampled rollout' with identifier 'elimination'"):
+        comparison._make("sampled rollout", "elimination", Setting())
+    with pytest.raises(ValueError, match=r"known: \['EIG', 'IG', 'random', 'rollout'"):
+        comparison._make("rolout", "Bayes", Setting())
+    policy, _ = comparison._make("sampled rollout", "Bayes", Setting())
+    assert type(policy).__name__ == "SampledRolloutPolicy"
+    policy, _ = comparison._make("rollout", "Bayes", Setting())
+    assert type(policy).__name__ == "ExpectedRolloutPolicy"

@@ -105,14 +105,10 @@ def _near_exact_likelihood(labels: np.ndarray, right: float = 0.998) -> np.ndarr
     return lik
 
 
-def test_sampled_rollout_escapes_the_greedy_trap():
-    # Under a near-exact model, grasping pose 0 first reaches 99% after 1.6 grasps on
-    # average, pose 1 first after 1.8 (the hand count above); 200 scenarios tell them apart.
-    lik = _near_exact_likelihood(GREEDY_TRAP)
-    policy = SampledRolloutPolicy(lik, n_candidates=2, n_samples=200, horizon=2, seed=3)
-    grasps = []
-    for o in range(5):
-        r = run(
+def _trap_runs(policy, lik):
+    """One identification of each greedy-trap object under exact measurements, from rng 0."""
+    return [
+        run(
             BayesIdentifier(lik, confidence=0.99),
             policy,
             exact_measure(GREEDY_TRAP),
@@ -121,22 +117,19 @@ def test_sampled_rollout_escapes_the_greedy_trap():
             n_actions=2,
             budget=5,
         )
-        assert r.answer == o
-        grasps.append(r.grasps)
-    assert grasps == [1, 2, 1, 2, 2]
-    eig = [
-        run(
-            BayesIdentifier(lik, confidence=0.99),
-            EIGPolicy(lik),
-            exact_measure(GREEDY_TRAP),
-            o,
-            np.random.default_rng(0),
-            n_actions=2,
-            budget=5,
-        ).grasps
         for o in range(5)
     ]
-    assert eig == [2, 2, 2, 2, 1]
+
+
+def test_sampled_rollout_escapes_the_greedy_trap():
+    # Under a near-exact model, grasping pose 0 first reaches 99% after 1.6 grasps on
+    # average, pose 1 first after 1.8 (the hand count above); 200 scenarios tell them apart.
+    lik = _near_exact_likelihood(GREEDY_TRAP)
+    policy = SampledRolloutPolicy(lik, n_candidates=2, n_samples=200, horizon=2, seed=3)
+    runs = _trap_runs(policy, lik)
+    assert [r.answer for r in runs] == list(range(5))
+    assert [r.grasps for r in runs] == [1, 2, 1, 2, 2]
+    assert [r.grasps for r in _trap_runs(EIGPolicy(lik), lik)] == [2, 2, 2, 2, 1]
 
 
 def test_sampled_rollout_is_reproducible():
@@ -316,3 +309,105 @@ def test_random_table_ratios_do_not_depend_on_the_workers():
     # Small tables fit the exact policy's budget: it is the optimum, table by table.
     np.testing.assert_allclose(one.loc[one["policy"] == "exact", "ratio"], 1.0)
     assert (one.loc[one["policy"] == "EIG", "ratio"] >= 1.0 - 1e-12).all()
+
+
+# --- the rollout summed over outcomes ------------------------------------------------------
+
+
+def test_likely_outcomes_keep_the_fewest_that_hold_the_mass():
+    from hapnb.strategies.planning import likely_outcomes
+
+    q = np.array([[0.2, 0.5, 0.3], [0.6, 0.0, 0.4]])
+    rows, outcomes, kept = likely_outcomes(q, 0.7)
+    # row 0: 0.5, then 0.3 (0.5 < 0.7 held before it); row 1: 0.6, then 0.4
+    assert rows.tolist() == [0, 0, 1, 1]
+    assert outcomes.tolist() == [1, 2, 0, 2]
+    np.testing.assert_allclose(kept, [0.8, 1.0])
+    rows, outcomes, kept = likely_outcomes(q, 1.0)  # every outcome of positive probability
+    assert list(zip(rows.tolist(), outcomes.tolist(), strict=True)) == [
+        (0, 1),
+        (0, 2),
+        (0, 0),
+        (1, 0),
+        (1, 2),
+    ]
+    rows, outcomes, _ = likely_outcomes(q, 0.5)
+    assert outcomes.tolist() == [1, 0]
+
+
+def _informative_and_blank():
+    # Two hypotheses; action 0 reports the truth with probability 0.9, action 1 is blank.
+    return np.array([[[0.9, 0.1], [0.1, 0.9]], [[0.5, 0.5], [0.5, 0.5]]])
+
+
+def test_expected_rollout_scores_by_hand():
+    # Confidence 0.95, horizon 3, from a uniform prior. Action 0 first: one grasp gives
+    # 0.9 (< 0.95), EIG grasps action 0 again; the two agree with probability
+    # 0.9^2 + 0.1^2 = 0.82 (posterior 0.81 / 0.82 = 0.988: done), else the posterior is
+    # back at 0.5 and a third grasp is paid: 1 + 1 + 0.18 = 2.18. Action 1 first learns
+    # nothing, then action 0 gives 0.9, and the third grasp is always paid: 3.
+    from hapnb.strategies.planning import ExpectedRolloutPolicy
+
+    lik = _informative_and_blank()
+    policy = ExpectedRolloutPolicy(lik, confidence=0.95, n_candidates=2, horizon=3, mass=1.0)
+    ident = BayesIdentifier(lik, confidence=0.95)
+    ident.reset()
+    plan = policy._candidates(ident, np.ones(2, dtype=bool))
+    assert plan[3].tolist() == [0, 1]
+    np.testing.assert_allclose(policy._scores(*plan), [2.18, 3.0])
+    assert policy.choose(ident, np.ones(2, dtype=bool), np.random.default_rng(0)) == 0
+
+    # A turn cost (2 s to change action, 1 s per grasp) is paid on the branch it falls on.
+    def cost(prev, a):
+        return 1.0 + (2.0 if prev is not None and prev != a else 0.0)
+
+    policy = ExpectedRolloutPolicy(
+        lik, confidence=0.95, n_candidates=2, horizon=3, mass=1.0, cost=cost
+    )
+    plan = policy._candidates(ident, np.ones(2, dtype=bool))
+    # action 1 first: 1, then a change to action 0: 3, then action 0 again: 1 -> 5
+    np.testing.assert_allclose(policy._scores(*plan), [2.18, 5.0])
+
+
+def test_expected_rollout_is_the_limit_of_the_sampled_rollout():
+    # Summed over every outcome (mass 1), the score is the expectation of the sampled
+    # rollout's scenario cost: 40,000 scenarios land within four standard errors of it.
+    from hapnb.strategies.planning import ExpectedRolloutPolicy
+
+    rng = np.random.default_rng(3)
+    lik = rng.dirichlet(np.full(4, 0.5), size=(5, 6))  # (actions, hypotheses, observations)
+    kwargs = {"confidence": 0.9, "n_candidates": 5, "horizon": 4}
+    ident = BayesIdentifier(lik, confidence=0.9)
+    ident.reset()
+    ident.update(2, 1)
+    available = np.ones(5, dtype=bool)
+    exact = ExpectedRolloutPolicy(lik, mass=1.0, **kwargs)
+    sampled = SampledRolloutPolicy(lik, n_samples=40_000, seed=2, **kwargs)
+    plan = exact._candidates(ident, available)
+    keep, log_post, gain, order = plan
+    want = exact._scores(*plan)
+    truths = sampled._rng.choice(keep.size, size=40_000, p=np.exp(log_post))
+    uniforms = sampled._rng.random((40_000, 4))
+    for k, a in enumerate(order):
+        costs = sampled._scenario_costs(log_post, keep, gain, truths, np.full(40_000, a), uniforms)
+        se = costs.std() / np.sqrt(costs.size)
+        assert abs(costs.mean() - want[k]) <= 4 * se + 1e-12, (a, costs.mean(), want[k], se)
+    assert np.ptp(want) > 0.05  # the candidates differ, so the check has something to tell
+    # A smaller mass lumps the unlikely outcomes into one branch: close here (the errors are
+    # 0.02-0.06 at mass 0.7). Renormalising the kept outcomes instead was 0.21 off at 0.9.
+    for mass in (0.7, 0.9):
+        rough = ExpectedRolloutPolicy(lik, mass=mass, **kwargs)._scores(*plan)
+        np.testing.assert_allclose(rough, want, atol=0.1)
+
+
+def test_expected_rollout_runs_through_the_loop_and_checks_its_mass():
+    from hapnb.strategies.planning import ExpectedRolloutPolicy
+
+    lik = _near_exact_likelihood(GREEDY_TRAP)
+    runs = _trap_runs(ExpectedRolloutPolicy(lik, n_candidates=2, horizon=2), lik)
+    assert [r.answer for r in runs] == list(range(5))
+    # out of the greedy trap, as the hand count says
+    assert [r.grasps for r in runs] == [1, 2, 1, 2, 2]
+    for bad in (0.0, 1.5):
+        with pytest.raises(ValueError, match="mass"):
+            ExpectedRolloutPolicy(lik, mass=bad)

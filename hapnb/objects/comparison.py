@@ -29,7 +29,7 @@ a dask cluster.
 from __future__ import annotations
 
 from collections.abc import Callable, Collection, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -47,7 +47,12 @@ from hapnb.strategies.evaluation import (
 from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier
 from hapnb.strategies.likelihood import Smoothing, learn_likelihood, smoothed_likelihood
 from hapnb.strategies.optimum_gap import exact_grasps
-from hapnb.strategies.planning import ExactPolicy, RolloutPolicy, SampledRolloutPolicy
+from hapnb.strategies.planning import (
+    ExactPolicy,
+    ExpectedRolloutPolicy,
+    RolloutPolicy,
+    SampledRolloutPolicy,
+)
 from hapnb.strategies.policies import EIGPolicy, IGPolicy, RandomPolicy, VariancePolicy
 from hapnb.strategies.references import expected_random_grasps, optimal_policy
 
@@ -63,6 +68,7 @@ __all__ = [
     "expected_features",
     "gap_to_optimum",
     "object_setting",
+    "planning_bounds",
     "sweep",
     "sweep_seeds",
 ]
@@ -80,6 +86,7 @@ OBJECT_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("EIG", "Bayes, Lidstone"),
     ("rollout", "elimination"),
     ("rollout", "Bayes"),
+    ("sampled rollout", "Bayes"),
 )
 
 #: Stopping level of the Bayesian identifier. The goal of 99% accuracy needs a level above
@@ -203,24 +210,47 @@ def object_setting(
 
 
 def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
-    if identifier == "elimination":
-        ident: Any = EliminationIdentifier(s.labels)
-        eig = EIGPolicy.from_labels(s.labels)
-        # Plans on the descriptions as if measurements were exact, as IG does.
-        rollout: Callable[[], Any] = lambda: RolloutPolicy(s.labels, depth=2)
-    else:
-        model = s.lidstone if identifier == "Bayes, Lidstone" else s.likelihood
-        ident = BayesIdentifier(model, confidence=s.confidence)
-        eig = EIGPolicy(model)
-        rollout = lambda: SampledRolloutPolicy(model, confidence=s.confidence)
     policies: dict[str, Callable[[], Any]] = {
         "IG": lambda: IGPolicy(s.labels),
         "random": RandomPolicy,
         "variance": lambda: VariancePolicy(s.expected),
-        "EIG": lambda: eig,
-        "rollout": rollout,
     }
+    if identifier == "elimination":
+        ident: Any = EliminationIdentifier(s.labels)
+        policies["EIG"] = lambda: EIGPolicy.from_labels(s.labels)
+        # Plans on the descriptions as if measurements were exact, as IG does.
+        policies["rollout"] = lambda: RolloutPolicy(s.labels, depth=2)
+    else:
+        model = s.lidstone if identifier == "Bayes, Lidstone" else s.likelihood
+        ident = BayesIdentifier(model, confidence=s.confidence)
+        policies["EIG"] = lambda: EIGPolicy(model)
+        # The rollout's score summed over the predictive's outcomes; "sampled rollout", the
+        # same score from sampled scenarios, is the planning policy of earlier reports.
+        policies["rollout"] = lambda: ExpectedRolloutPolicy(model, confidence=s.confidence)
+        policies["sampled rollout"] = lambda: SampledRolloutPolicy(model, confidence=s.confidence)
+    if policy not in policies:
+        raise ValueError(
+            f"no policy {policy!r} with identifier {identifier!r}; known: {sorted(policies)}"
+        )
     return policies[policy](), ident
+
+
+def planning_bounds() -> dict[str, float]:
+    """The bounds of the planning pairs under uncertainty, as :func:`evaluate_pair` builds them.
+
+    ``rollout_candidates``, ``rollout_horizon`` and ``rollout_mass`` of the rollout
+    (:class:`~hapnb.strategies.planning.ExpectedRolloutPolicy`'s defaults), and
+    ``sampled_scenarios`` of the sampled rollout (:class:`SampledRolloutPolicy`'s), for the
+    reports to print.
+    """
+    rollout = {f.name: f.default for f in fields(ExpectedRolloutPolicy)}
+    sampled = {f.name: f.default for f in fields(SampledRolloutPolicy)}
+    return {
+        "rollout_candidates": rollout["n_candidates"],
+        "rollout_horizon": rollout["horizon"],
+        "rollout_mass": rollout["mass"],
+        "sampled_scenarios": sampled["n_samples"],
+    }
 
 
 def evaluate_pair(
@@ -272,7 +302,7 @@ def evaluate_pair(
 
 def _main_only(pair: tuple[str, str]) -> bool:
     """Whether a pair runs only in the main settings (see :func:`sweep`'s ``main_in``)."""
-    return pair[0] == "rollout" or pair[1] == "Bayes, Lidstone"
+    return pair[0] in ("rollout", "sampled rollout") or pair[1] == "Bayes, Lidstone"
 
 
 def _setting_task(

@@ -5,7 +5,9 @@ sweep (±20° by default) with the same dataset, codebook, test bank and trial s
 sweep, and training banks of several sizes (grasps per object and pose; the sweep's is
 25). Only the measurement model and its smoothing change with the size (both learnt from
 the training bank alone); every row draws from the same test bank with the same trial
-seed (the draws part once two policies grasp differently). It takes a
+seed (the draws part once two policies grasp differently). ``--pairs`` picks other pairs
+of :data:`hapnb.objects.comparison.OBJECT_STRATEGIES`' policies, e.g. ``"sampled rollout"``
+(the planning policy of earlier reports) with ``"Bayes"``. It takes a
 few minutes on 2 cores and is not part of ``nox -s reproduce``, whose time it would
 double; with ``HAPNB_SIM_CACHE`` set to ``data/interim/sim-cache`` it reuses the physics
 that the reproduce cached.
@@ -93,13 +95,25 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sizes", type=int, nargs="+", default=[25, 50, 100])
     parser.add_argument("--orientation-error", type=float, default=20.0)
+    parser.add_argument(
+        "--pairs",
+        nargs="+",
+        default=["EIG+Bayes", "rollout+Bayes"],
+        help="policy+identifier pairs, e.g. 'sampled rollout+Bayes'",
+    )
     parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
     parser.add_argument("--out", help="CSV file to write")
     args = parser.parse_args(argv)
     if any(n < 1 for n in args.sizes):
         parser.error(f"--sizes must be >= 1; got {args.sizes}")
+    pairs = [tuple(p.split("+", 1)) for p in args.pairs]
+    if any(len(p) != 2 for p in pairs):
+        parser.error(f"--pairs must be policy+identifier; got {args.pairs}")
     curve = training_curve(
-        args.sizes, ProjectPaths.discover(args.root), orientation_error=args.orientation_error
+        args.sizes,
+        ProjectPaths.discover(args.root),
+        pairs,
+        orientation_error=args.orientation_error,
     )
     columns = ["train_size", "policy", "identifier", "bandwidth", "accuracy", "mean_grasps"]
     columns += ["ci_low", "ci_high", "unidentified"]

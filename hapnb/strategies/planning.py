@@ -33,6 +33,8 @@ With uncertainty (a learnt likelihood and :class:`hapnb.strategies.identifiers.B
   until the confidence level is reached. The action with the least mean cost
   is taken. The scenarios come from the policy's own seeded generator, so the
   measurement draws of the loop are untouched.
+* :class:`ExpectedRolloutPolicy`: the same score, summed over the posterior
+  predictive's likely outcomes instead of sampled, so it carries no sampling noise.
 """
 
 from __future__ import annotations
@@ -58,10 +60,12 @@ from hapnb.strategies.ties import best_first, first_best, first_best_rows
 
 __all__ = [
     "ExactPolicy",
+    "ExpectedRolloutPolicy",
     "RolloutPolicy",
     "SampledRolloutPolicy",
     "TurnCost",
     "count_reachable_sets",
+    "likely_outcomes",
 ]
 
 
@@ -465,12 +469,16 @@ class SampledRolloutPolicy:
             action[active] = first_best_rows(scores)
         return total
 
-    def choose(
-        self,
-        identifier: Identifier,
-        available: np.ndarray,
-        rng: np.random.Generator,  # noqa: ARG002 - scenarios come from the policy's own generator
-    ) -> int | None:
+    def _candidates(
+        self, identifier: Identifier, available: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, InformationGain, np.ndarray] | None:
+        """The planning's hypotheses, their log posterior, its gain and the candidate actions.
+
+        Returns ``(keep, log_post, gain, order)``: the kept hypotheses (see ``prune``), their
+        normalised log posterior, :class:`~hapnb.strategies.gains.InformationGain` over them,
+        and the ``n_candidates`` available actions of largest gain per unit cost, best first;
+        None when no available action carries information.
+        """
         post = identifier.belief()
         keep = np.flatnonzero(post >= self.prune * post.max())
         if np.unique(self._groups[keep]).size < 2:
@@ -484,17 +492,145 @@ class SampledRolloutPolicy:
         gain = np.where(available, self._gains(np.exp(log_post)[None], kept, prev)[0], -np.inf)
         if first_best(gain, floor=0.0) is None:
             return None
-        order = best_first(gain)[: self.n_candidates]
+        return keep, log_post, kept, best_first(gain)[: self.n_candidates]
+
+    def _scores(
+        self, keep: np.ndarray, log_post: np.ndarray, gain: InformationGain, order: np.ndarray
+    ) -> np.ndarray:
+        """Mean cost of each candidate over the same ``n_samples`` scenarios."""
         truths = self._rng.choice(keep.size, size=self.n_samples, p=np.exp(log_post))
         uniforms = self._rng.random((self.n_samples, self.horizon))
         # Common random numbers: every candidate meets the same scenarios.
         costs = self._scenario_costs(
             log_post,
             keep,
-            kept,
+            gain,
             np.tile(truths, order.size),
             np.repeat(order, self.n_samples),
             np.tile(uniforms, (order.size, 1)),
         )
-        scores = costs.reshape(order.size, self.n_samples).mean(axis=1)
-        return int(order[first_best(-scores)])
+        return costs.reshape(order.size, self.n_samples).mean(axis=1)
+
+    def choose(
+        self,
+        identifier: Identifier,
+        available: np.ndarray,
+        rng: np.random.Generator,  # noqa: ARG002 - scenarios come from the policy's own generator
+    ) -> int | None:
+        plan = self._candidates(identifier, available)
+        if plan is None:
+            return None
+        order = plan[3]
+        return int(order[first_best(-self._scores(*plan))])
+
+
+def likely_outcomes(
+    predictive: np.ndarray, mass: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For each row of outcome probabilities, the fewest outcomes holding ``mass`` of it.
+
+    Parameters
+    ----------
+    predictive : ndarray of shape (n_rows, n_outcomes)
+        Each row's outcome probabilities (rows summing to 1).
+    mass : float
+        In (0, 1]: the share of each row the kept outcomes hold at least (1 keeps every
+        outcome of positive probability).
+
+    Returns
+    -------
+    rows, outcomes : ndarray of int
+        The kept (row, outcome) pairs, row by row, most probable first.
+    kept : ndarray of shape (n_rows,)
+        The probability each row's kept outcomes hold.
+    """
+    order = np.argsort(-predictive, axis=1, kind="stable")
+    ranked = np.take_along_axis(predictive, order, axis=1)
+    before = np.cumsum(ranked, axis=1) - ranked
+    rows, rank = np.nonzero((before < mass * ranked.sum(axis=1, keepdims=True)) & (ranked > 0))
+    outcomes = order[rows, rank]
+    kept = np.bincount(rows, weights=predictive[rows, outcomes], minlength=predictive.shape[0])
+    return rows, outcomes, kept
+
+
+#: Below this chance the outcomes left out by ``mass`` are dropped, not lumped (rounding).
+_LUMP_FLOOR = 1e-12
+
+
+@dataclass
+class ExpectedRolloutPolicy(SampledRolloutPolicy):
+    """:class:`SampledRolloutPolicy`'s score summed over the outcomes instead of sampled.
+
+    A candidate's score is its expected cost under the current posterior and the learnt
+    likelihood: the candidate, then greedy EIG, each step's outcome summed over its
+    posterior predictive P(o | belief, a) = sum_h P(h) P(o | h, a), until the top group
+    reaches ``confidence`` or ``horizon`` steps are taken (as the sampled scenarios count
+    them). The sum is exact but for the bound on work: at each step a branch splits into
+    the fewest outcomes holding ``mass`` of its predictive (:func:`likely_outcomes`), and
+    one more branch for all the others together, whose belief is the posterior given "one
+    of the others" (exact for that coarser observation, so no probability is lost). No
+    scenario is drawn, so two candidates no longer differ by sampling noise, and
+    ``n_samples`` and ``seed`` are unused.
+
+    Parameters
+    ----------
+    mass : float, default=0.9
+        The share of each branch's predictive that is summed over. 0.9 bounds a decision
+        to a few milliseconds on the 23 objects' 160-code model; 0.999 was tried first and
+        ran about ten times slower. It was set for the run time, before any result.
+    Other parameters
+        As :class:`SampledRolloutPolicy`.
+    """
+
+    mass: float = 0.9
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not 0.0 < self.mass <= 1.0:
+            raise ValueError(f"mass must lie in (0, 1]; got {self.mass!r}")
+
+    def _scores(
+        self, keep: np.ndarray, log_post: np.ndarray, gain: InformationGain, order: np.ndarray
+    ) -> np.ndarray:
+        """Expected cost of each candidate, summed over its tree of likely outcomes."""
+        likelihood = self.likelihood[:, keep, :]
+        member = np.zeros((keep.size, int(self._groups.max()) + 1))
+        member[np.arange(keep.size), self._groups[keep]] = 1.0
+        n = order.size
+        beliefs = np.tile(np.exp(log_post), (n, 1))  # one branch per candidate
+        weights, roots = np.ones(n), np.arange(n)
+        actions = np.asarray(order, dtype=int)
+        prev = np.full(n, -1 if self.last is None else self.last)
+        total = np.zeros(n)
+        for step in range(self.horizon):
+            paid = self._costs(prev)[np.arange(actions.size), actions]
+            total += np.bincount(roots, weights=weights * paid, minlength=n)
+            if step == self.horizon - 1:
+                break
+            joint = beliefs[:, :, None] * likelihood[actions]  # (branches, H, O)
+            rows, outcomes, kept = likely_outcomes(joint.sum(axis=1), self.mass)
+            branch = joint[rows, :, outcomes]  # (kept pairs, H): belief times chance
+            # The outcomes left out stay in as one branch: "some other outcome", whose
+            # posterior is exact for that coarser observation. Nothing is renormalised.
+            rest = beliefs.copy()
+            np.subtract.at(rest, rows, branch)
+            rest = np.clip(rest, 0.0, None)
+            lumped = np.flatnonzero(1.0 - kept > _LUMP_FLOOR)
+            parents = np.concatenate([rows, lumped])
+            joint_kept = np.concatenate([branch, rest[lumped]])
+            chance = joint_kept.sum(axis=1)
+            beliefs = joint_kept / chance[:, None]
+            weights = weights[parents] * chance
+            rows = parents
+            going = (beliefs @ member).max(axis=1) < self.confidence
+            beliefs, weights = beliefs[going], weights[going]
+            roots, prev = roots[rows][going], actions[rows][going]
+            if not roots.size:
+                break
+            if self.cost is None and step == self.horizon - 2:
+                # The last step costs one grasp whichever action the base takes: its gains
+                # (most of the work, over the most branches) are not needed.
+                actions = np.zeros(roots.size, dtype=int)
+            else:
+                actions = first_best_rows(self._gains(beliefs, gain, prev))
+        return total
