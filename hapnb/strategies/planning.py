@@ -575,9 +575,12 @@ class ExpectedRolloutPolicy(SampledRolloutPolicy):
     Parameters
     ----------
     mass : float, default=0.9
-        The share of each branch's predictive that is summed over. 0.9 bounds a decision
-        to a few milliseconds on the 23 objects' 160-code model; 0.999 was tried first and
-        ran about ten times slower. It was set for the run time, before any result.
+        The share of each branch's predictive that is summed over one outcome at a time.
+        It bounds the work: with 0.9 a grasp takes about 7 ms to choose on the 23 objects'
+        160-code model at +-20 degrees (92 identifications in 5.2 s, against 3.0 s for the
+        sampled rollout). 0.999 was tried first: the training curve's 100-grasp run did not
+        end within 18 minutes, where 0.9 took 6. It was set for the run time, before any
+        result of it was seen.
     Other parameters
         As :class:`SampledRolloutPolicy`.
     """
