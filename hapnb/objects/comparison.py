@@ -128,8 +128,9 @@ def comparison_dataset(
     """Notebook 08's dataset, descriptions and codebook, from its parameters.
 
     The dataset is :func:`hapnb.objects.scenario2.simulated_dataset` (notebook 05's), drawn
-    with ``dataset_seed``, which also seeds both K-means fits; the codebook has ``codebook_k`` clusters. Notebook 08 and
-    :mod:`hapnb.objects.training_curve` both build their data here.
+    with ``dataset_seed``, which also seeds both K-means fits; the codebook has
+    ``codebook_k`` clusters. Notebook 08 and :mod:`hapnb.objects.training_curve` both build
+    their data here.
     """
     grasps = simulated_dataset(repeats=repeats, seed=dataset_seed)
     kwargs = {"random_state": dataset_seed, "progress": progress}
