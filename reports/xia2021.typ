@@ -411,19 +411,16 @@ family, each cell a uniformly drawn cluster), each policy's average grasps divid
 )
 The time per decision is measured by `benchmarks/bench_policies.py`, side by side for every policy in one run.
 
-*With uncertainty.* With the Bayesian identifier the planning policy is a rollout of EIG under the learnt
-likelihood (`ExpectedRolloutPolicy`, at its default bounds). The #cms.rollout_candidates actions of largest EIG are
-each scored by the expected number of grasps, within #cms.rollout_horizon, until the posterior reaches
-#cms.confidence: the action, then greedy EIG, each grasp's outcome summed over the posterior predictive. To bound
-the work, each branch keeps the fewest outcomes that hold #pct(cms.rollout_mass) of its predictive and lumps the
-others into one branch, whose posterior is exact for that coarser observation. Earlier reports used a sampled
-rollout (`SampledRolloutPolicy`: #cms.sampled_scenarios scenarios drawn from the posterior instead of the sum), whose scores carry sampling noise as large as the differences between
-actions; it is still the pair `sampled rollout + Bayes` of `hapnb.objects.comparison`. The same trials as
-EIG + Bayes (same objects, trial numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
+*With uncertainty.* With the Bayesian identifier the planning policy is a sampled rollout
+(`SampledRolloutPolicy`, at its default bounds). The #cms.rollout_candidates actions of largest EIG are each scored
+by #cms.rollout_scenarios scenarios, all drawn from the policy's own seeded generator. Each scenario draws an object from the
+posterior and outcomes from the learnt likelihood, then follows greedy EIG, #cms.rollout_horizon grasps in all at most. It
+counts the grasps until the posterior reaches #cms.confidence. The same trials as EIG + Bayes (same objects, trial
+numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
 
-#table(columns: 6, align: (left, left, right, right, right, right),
-  [planning pair], [uncertainty], [grasps, planning / EIG (95% interval)], [accuracy, planning pair], [accuracy, EIG + Bayes], [trials],
-  ..pvs.pairs().map(((name, c)) => (c.pair, name.split(", ").at(0), r3(c.ratio) + " (" + r3(c.ci_low) + "–" + r3(c.ci_high) + ")",
+#table(columns: 5, align: (left, right, right, right, right),
+  [uncertainty], [grasps, rollout / EIG (95% interval)], [accuracy, rollout + Bayes], [accuracy, EIG + Bayes], [trials],
+  ..pvs.pairs().map(((name, c)) => (name, r3(c.ratio) + " (" + r3(c.ci_low) + "–" + r3(c.ci_high) + ")",
     pct(c.accuracy), pct(c.against_accuracy), str(c.trials))).flatten(),
 )
 #let u20 = pvs.at("±20°")
@@ -432,9 +429,12 @@ EIG + Bayes (same objects, trial numbers, test bank and seed), with a paired boo
   let good = level and u.accuracy >= u.against_accuracy
   if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if u.ratio < 1 and good { [met by the point estimate only: the interval reaches 1 or beyond] } else if u.ratio < 1 and not level { [not met: fewer grasps, but the accuracy is below the goal] } else if u.ratio < 1 { [not met: fewer grasps, but at a lower accuracy than EIG + Bayes] } else { [not met] }
 }
-The goal is fewer grasps than EIG + Bayes at equal or better accuracy, at least #pct(cms.accuracy_goal). At ±20°, for
-the rollout: #goal(u20)\; for the sampled rollout: #goal(pvs.at("±20°, sampled")). Without orientation error, for
-the rollout: #goal(pvs.at("none"))\; for the sampled rollout: #goal(pvs.at("none, sampled")). Simulated data.
+At ±20° the goal (fewer grasps than EIG + Bayes at equal or better accuracy, at least #pct(cms.accuracy_goal)) is
+#goal(u20). Without orientation error it is #goal(pvs.at("none")). Simulated data.
 How the accuracy of both pairs grows with the training bank (the Bayesian model's practice grasps, here
 #cms.bank_size per object and pose) is measured by `python -m hapnb.objects.training_curve`, on the same test bank
 and trials; it is not part of the reproduce, whose time it would double.
+The same command measures, with `--pairs 'summed rollout+Bayes'`, a rollout whose scores carry no sampling
+noise (`ExpectedRolloutPolicy`): each candidate's expected grasps are summed over the posterior predictive's
+outcomes instead of drawn, the fewest outcomes holding #pct(cms.summed_mass) of each branch's predictive one by one
+and the others as one branch. It is not in the sweep above, whose time it would push past the reproduce's bound.

@@ -240,12 +240,12 @@ def test_an_unknown_policy_names_itself_and_the_known_ones():
         expected = likelihood = lidstone = np.full((3, 2, 2), 0.5)
         confidence = 0.99
 
-    # The sampled rollout plans under a learnt model: hard elimination has none.
-    with pytest.raises(ValueError, match=r"'sampled rollout' with identifier 'elimination'"):
-        comparison._make("sampled rollout", "elimination", Setting())
-    with pytest.raises(ValueError, match=r"known: \['EIG', 'IG', 'random', 'rollout'"):
+    # The summed rollout plans under a learnt model: hard elimination has none.
+    with pytest.raises(ValueError, match=r"'summed rollout' with identifier 'elimination'"):
+        comparison._make("summed rollout", "elimination", Setting())
+    with pytest.raises(ValueError, match=r"known: \['EIG', 'IG', 'random', 'rollout', 'summed"):
         comparison._make("rolout", "Bayes", Setting())
-    policy, _ = comparison._make("sampled rollout", "Bayes", Setting())
-    assert type(policy).__name__ == "SampledRolloutPolicy"
-    policy, _ = comparison._make("rollout", "Bayes", Setting())
+    policy, _ = comparison._make("summed rollout", "Bayes", Setting())
     assert type(policy).__name__ == "ExpectedRolloutPolicy"
+    policy, _ = comparison._make("rollout", "Bayes", Setting())
+    assert type(policy).__name__ == "SampledRolloutPolicy"

@@ -86,7 +86,6 @@ OBJECT_STRATEGIES: tuple[tuple[str, str], ...] = (
     ("EIG", "Bayes, Lidstone"),
     ("rollout", "elimination"),
     ("rollout", "Bayes"),
-    ("sampled rollout", "Bayes"),
 )
 
 #: Stopping level of the Bayesian identifier. The goal of 99% accuracy needs a level above
@@ -225,10 +224,10 @@ def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
         model = s.lidstone if identifier == "Bayes, Lidstone" else s.likelihood
         ident = BayesIdentifier(model, confidence=s.confidence)
         policies["EIG"] = lambda: EIGPolicy(model)
-        # The rollout's score summed over the predictive's outcomes; "sampled rollout", the
-        # same score from sampled scenarios, is the planning policy of earlier reports.
-        policies["rollout"] = lambda: ExpectedRolloutPolicy(model, confidence=s.confidence)
-        policies["sampled rollout"] = lambda: SampledRolloutPolicy(model, confidence=s.confidence)
+        policies["rollout"] = lambda: SampledRolloutPolicy(model, confidence=s.confidence)
+        # The same score summed over the predictive's likely outcomes instead of sampled:
+        # measured by the training curve (--pairs), not in the reproduce's sweep.
+        policies["summed rollout"] = lambda: ExpectedRolloutPolicy(model, confidence=s.confidence)
     if policy not in policies:
         raise ValueError(
             f"no policy {policy!r} with identifier {identifier!r}; known: {sorted(policies)}"
@@ -239,18 +238,18 @@ def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
 def planning_bounds() -> dict[str, float]:
     """The bounds of the planning pairs under uncertainty, as :func:`evaluate_pair` builds them.
 
-    ``rollout_candidates``, ``rollout_horizon`` and ``rollout_mass`` of the rollout
-    (:class:`~hapnb.strategies.planning.ExpectedRolloutPolicy`'s defaults), and
-    ``sampled_scenarios`` of the sampled rollout (:class:`SampledRolloutPolicy`'s), for the
+    ``rollout_candidates``, ``rollout_scenarios`` and ``rollout_horizon`` of the rollout
+    (:class:`~hapnb.strategies.planning.SampledRolloutPolicy`'s defaults), and
+    ``summed_mass`` of the summed rollout (:class:`ExpectedRolloutPolicy`'s), for the
     reports to print.
     """
-    rollout = {f.name: f.default for f in fields(ExpectedRolloutPolicy)}
-    sampled = {f.name: f.default for f in fields(SampledRolloutPolicy)}
+    rollout = {f.name: f.default for f in fields(SampledRolloutPolicy)}
+    summed = {f.name: f.default for f in fields(ExpectedRolloutPolicy)}
     return {
         "rollout_candidates": rollout["n_candidates"],
+        "rollout_scenarios": rollout["n_samples"],
         "rollout_horizon": rollout["horizon"],
-        "rollout_mass": rollout["mass"],
-        "sampled_scenarios": sampled["n_samples"],
+        "summed_mass": summed["mass"],
     }
 
 
@@ -303,7 +302,7 @@ def evaluate_pair(
 
 def _main_only(pair: tuple[str, str]) -> bool:
     """Whether a pair runs only in the main settings (see :func:`sweep`'s ``main_in``)."""
-    return pair[0] in ("rollout", "sampled rollout") or pair[1] == "Bayes, Lidstone"
+    return pair[0] in ("rollout", "summed rollout") or pair[1] == "Bayes, Lidstone"
 
 
 def _setting_task(

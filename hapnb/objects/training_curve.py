@@ -6,8 +6,8 @@ sweep, and training banks of several sizes (grasps per object and pose; the swee
 25). Only the measurement model and its smoothing change with the size (both learnt from
 the training bank alone); every row draws from the same test bank with the same trial
 seed (the draws part once two policies grasp differently). ``--pairs`` picks other pairs
-of :data:`hapnb.objects.comparison.OBJECT_STRATEGIES`' policies, e.g. ``"sampled rollout"``
-(the planning policy of earlier reports) with ``"Bayes"``. It takes a
+of the comparison's policies, e.g. ``"summed rollout+Bayes"``
+(:class:`hapnb.strategies.planning.ExpectedRolloutPolicy`, which the reproduce does not run). It takes a
 few minutes on 2 cores and is not part of ``nox -s reproduce``, whose time it would
 double; with ``HAPNB_SIM_CACHE`` set to ``data/interim/sim-cache`` it reuses the physics
 that the reproduce cached.
@@ -99,7 +99,7 @@ def main(argv: Sequence[str] | None = None) -> None:
         "--pairs",
         nargs="+",
         default=["EIG+Bayes", "rollout+Bayes"],
-        help="policy+identifier pairs, e.g. 'sampled rollout+Bayes'",
+        help="policy+identifier pairs, e.g. 'summed rollout+Bayes'",
     )
     parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
     parser.add_argument("--out", help="CSV file to write")
