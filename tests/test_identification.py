@@ -245,6 +245,18 @@ def test_an_unknown_policy_names_itself_and_the_known_ones():
         comparison._make("summed rollout", "elimination", Setting())
     with pytest.raises(ValueError, match=r"known: \['EIG', 'IG', 'random', 'rollout', 'summed"):
         comparison._make("rolout", "Bayes", Setting())
+    with pytest.raises(ValueError, match=r"no identifier 'bayes'; known: \['Bayes'"):
+        comparison.check_pair("EIG", "bayes")
+    # Every known pair is one _make builds, and the training curve checks before simulating.
+    for policy, identifier in comparison.OBJECT_STRATEGIES:
+        comparison.check_pair(policy, identifier)
+    for identifier, policies in comparison.PAIRS_KNOWN.items():
+        for name in policies:
+            comparison._make(name, identifier, Setting())
+    from hapnb.objects.training_curve import training_curve
+
+    with pytest.raises(ValueError, match="'sumed rollout'"):
+        training_curve([25], None, pairs=[("sumed rollout", "Bayes")])
     policy, _ = comparison._make("summed rollout", "Bayes", Setting())
     assert type(policy).__name__ == "ExpectedRolloutPolicy"
     policy, _ = comparison._make("rollout", "Bayes", Setting())

@@ -61,8 +61,10 @@ __all__ = [
     "CONFIDENCE",
     "LIDSTONE_ALPHA",
     "OBJECT_STRATEGIES",
+    "PAIRS_KNOWN",
     "ComparisonDataset",
     "ObjectSetting",
+    "check_pair",
     "comparison_dataset",
     "evaluate_pair",
     "expected_features",
@@ -209,7 +211,27 @@ def object_setting(
     )
 
 
+#: The identifiers :func:`evaluate_pair` knows, and the policies it knows with each.
+PAIRS_KNOWN: dict[str, tuple[str, ...]] = {
+    "elimination": ("EIG", "IG", "random", "rollout", "variance"),
+    "Bayes": ("EIG", "IG", "random", "rollout", "summed rollout", "variance"),
+    "Bayes, Lidstone": ("EIG", "IG", "random", "rollout", "summed rollout", "variance"),
+}
+
+
+def check_pair(policy: str, identifier: str) -> None:
+    """Raise a ValueError naming ``policy`` or ``identifier`` unless :func:`evaluate_pair` knows them."""
+    if identifier not in PAIRS_KNOWN:
+        raise ValueError(f"no identifier {identifier!r}; known: {sorted(PAIRS_KNOWN)}")
+    if policy not in PAIRS_KNOWN[identifier]:
+        raise ValueError(
+            f"no policy {policy!r} with identifier {identifier!r}; "
+            f"known: {sorted(PAIRS_KNOWN[identifier])}"
+        )
+
+
 def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
+    check_pair(policy, identifier)
     policies: dict[str, Callable[[], Any]] = {
         "IG": lambda: IGPolicy(s.labels),
         "random": RandomPolicy,
@@ -228,10 +250,6 @@ def _make(policy: str, identifier: str, s: ObjectSetting) -> tuple[Any, Any]:
         # The same score summed over the predictive's likely outcomes instead of sampled:
         # measured by the training curve (--pairs), not in the reproduce's sweep.
         policies["summed rollout"] = lambda: ExpectedRolloutPolicy(model, confidence=s.confidence)
-    if policy not in policies:
-        raise ValueError(
-            f"no policy {policy!r} with identifier {identifier!r}; known: {sorted(policies)}"
-        )
     return policies[policy](), ident
 
 

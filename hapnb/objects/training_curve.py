@@ -7,7 +7,8 @@ sweep, and training banks of several sizes (grasps per object and pose; the swee
 the training bank alone); every row draws from the same test bank with the same trial
 seed (the draws part once two policies grasp differently). ``--pairs`` picks other pairs
 of the comparison's policies, e.g. ``"summed rollout+Bayes"``
-(:class:`hapnb.strategies.planning.ExpectedRolloutPolicy`, which the reproduce does not run). It takes a
+(:class:`hapnb.strategies.planning.ExpectedRolloutPolicy`, which the reproduce does not
+run). It takes a
 few minutes on 2 cores and is not part of ``nox -s reproduce``, whose time it would
 double; with ``HAPNB_SIM_CACHE`` set to ``data/interim/sim-cache`` it reuses the physics
 that the reproduce cached.
@@ -21,7 +22,13 @@ from dataclasses import replace
 
 import pandas as pd
 
-from hapnb.objects.comparison import comparison_dataset, evaluate_pair, object_setting, sweep_seeds
+from hapnb.objects.comparison import (
+    check_pair,
+    comparison_dataset,
+    evaluate_pair,
+    object_setting,
+    sweep_seeds,
+)
 from hapnb.paths import ProjectPaths
 from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
@@ -61,6 +68,8 @@ def training_curve(
         One row per (size, pair): ``train_size``, ``bandwidth`` and the fields of
         :func:`hapnb.objects.comparison.evaluate_pair`.
     """
+    for policy, identifier in pairs:
+        check_pair(policy, identifier)  # before minutes of simulation, not after
     sweep = notebook_parameters(paths, NOTEBOOK)
     levels = list(sweep["orientation_levels"])
     if orientation_error not in levels:
