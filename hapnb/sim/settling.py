@@ -63,6 +63,19 @@ SETTLE_OBJECT_SPEED = 1e-3
 SETTLE_HOLD = 0.04
 #: The settled check runs every ``SETTLE_CHUNK`` seconds of simulated time.
 SETTLE_CHUNK = 0.04
+#: ``SETTLE_HOLD`` and ``SETTLE_CHUNK`` in steps of ``DT`` (at least one).
+_HOLD_STEPS = max(1, round(SETTLE_HOLD / DT))
+_CHUNK_STEPS = max(1, round(SETTLE_CHUNK / DT))
+
+
+def _chunks(n_step: int) -> list[tuple[int, int, int]]:
+    """The chunks ``(index, first step, end step)`` of a rollout of ``n_step`` steps.
+
+    Every grasp of a scene and its shared approach run in these same chunks, so that a
+    grasp can leave the approach at a chunk's start (:func:`_approach`).
+    """
+    starts = range(0, n_step, _CHUNK_STEPS)
+    return [(c, start, min(start + _CHUNK_STEPS, n_step)) for c, start in enumerate(starts)]
 
 
 def _settled_steps(
@@ -167,7 +180,6 @@ def _advance(
     """
     model = scene.model
     n_u = model.nu
-    hold = max(1, round(SETTLE_HOLD / DT))
     ramp_over = np.arange(start + 1, stop + 1) * DT >= scene.hand.close_time
     m = len(active)
     control = np.empty((m, stop - start, n_u + 7))
@@ -198,7 +210,7 @@ def _advance(
     )
     tail = stop - start - 1 - last_moving
     lanes.still_for[active] = np.where(last_moving < 0, lanes.still_for[active] + tail, tail)
-    return active[lanes.still_for[active] < hold], state
+    return active[lanes.still_for[active] < _HOLD_STEPS], state
 
 
 #: Height (m) of the mount in :func:`_approach`'s grasp, far above the object and the table.
@@ -226,6 +238,55 @@ class _Approach:
     first: np.ndarray
 
 
+#: Slack (m) on the reach of :func:`_touching`, over the contact margin.
+_REACH_SLACK = 1e-4
+
+
+@dataclass(frozen=True)
+class _TouchGeometry:
+    """What :func:`_travel` and :func:`_touching` need of a scene, the same at every chunk.
+
+    Attributes
+    ----------
+    moving : ndarray of int
+        The hand's geoms that can meet the table: those not on a static body (the mount's
+        are static, and MuJoCo collides no static geom with the table).
+    box : ndarray of bool, shape (len(moving),)
+        Which of them are boxes; the others are cylinders.
+    can_touch : ndarray of bool, shape (n_hand_geoms, n_object_geoms)
+        The pairs that MuJoCo collides: not both static.
+    base : float
+        The scene's largest contact margin plus ``_REACH_SLACK`` (m).
+    table : bool
+        Whether the scene has a table (a plane) to touch.
+    """
+
+    moving: np.ndarray
+    box: np.ndarray
+    can_touch: np.ndarray
+    base: float
+    table: bool
+
+    @classmethod
+    def of(cls, scene: Scene) -> _TouchGeometry:
+        """The scene's touch geometry; the hand's geoms must be boxes or cylinders."""
+        model = scene.model
+        hand, others = scene.hand_geoms, scene.object_geoms
+        static = _static_geoms(model)
+        moving = hand[~static[hand]]
+        box = model.geom_type[moving] == mujoco.mjtGeom.mjGEOM_BOX
+        cylinder = model.geom_type[moving] == mujoco.mjtGeom.mjGEOM_CYLINDER
+        if not (box | cylinder).all():
+            raise ValueError("the hand's geoms must be boxes or cylinders")
+        return cls(
+            moving=moving,
+            box=box,
+            can_touch=~(static[hand][:, None] & static[others][None, :]),
+            base=float(model.geom_margin.max()) + _REACH_SLACK,
+            table=bool((model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE).any()),
+        )
+
+
 def _geom_poses(
     scene: Scene, data: mujoco.MjData, qpos: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -251,7 +312,11 @@ def _static_geoms(model: mujoco.MjModel) -> np.ndarray:
 
 
 def _travel(
-    scene: Scene, data: mujoco.MjData, start: np.ndarray, states: np.ndarray
+    scene: Scene,
+    geometry: _TouchGeometry,
+    data: mujoco.MjData,
+    start: np.ndarray,
+    states: np.ndarray,
 ) -> tuple[np.ndarray, float]:
     """How far (m) each geom's points can have moved since ``start`` over ``states``, and
     the lowest the hand reaches below the mount.
@@ -272,7 +337,7 @@ def _travel(
     nq = model.nq
     qpos = np.concatenate([start[None, 1 : 1 + nq], states[:, 1 : 1 + nq]])
     pos, mat = _geom_poses(scene, data, qpos)
-    moving = scene.hand_geoms[~_static_geoms(model)[scene.hand_geoms]]
+    moving = geometry.moving
     shift = np.linalg.norm(pos[1:] - pos[0], axis=-1)  # (k, ngeom)
     relative = np.einsum("gji,kgjl->kgil", mat[0], mat[1:])
     cos = np.clip((np.trace(relative, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
@@ -282,12 +347,8 @@ def _travel(
     # geoms of the mount are static, and MuJoCo collides no static geom with the table.
     size = model.geom_size[moving]
     tilt = np.abs(mat[:, moving, 2, :])  # (k, hand, 3): |z row| of each frame
-    box = model.geom_type[moving] == mujoco.mjtGeom.mjGEOM_BOX
-    cylinder = model.geom_type[moving] == mujoco.mjtGeom.mjGEOM_CYLINDER
-    if not (box | cylinder).all():
-        raise ValueError("the hand's geoms must be boxes or cylinders")
     depth = np.where(
-        box[None],
+        geometry.box[None],
         (tilt * size[None]).sum(axis=-1),
         tilt[..., 2] * size[None, :, 1]
         + np.sqrt(np.clip(1.0 - tilt[..., 2] ** 2, 0.0, 1.0)) * size[None, :, 0],
@@ -309,12 +370,9 @@ def _quat_matrix(quat: np.ndarray) -> np.ndarray:
     )
 
 
-#: Slack (m) on the reach of :func:`_touching`, over the contact margin.
-_REACH_SLACK = 1e-4
-
-
 def _touching(
     scene: Scene,
+    geometry: _TouchGeometry,
     data: mujoco.MjData,
     state: np.ndarray,
     moved: np.ndarray,
@@ -339,15 +397,11 @@ def _touching(
     ndarray of bool, shape (len(mocap_pos),)
     """
     model = scene.model
-    if len(mocap_quat) and np.abs(mocap_quat[:, 1:3]).max() > 1e-12:
-        raise ValueError("the approach is shared only by mounts turned about the vertical")
     hand = scene.hand_geoms
     others = scene.object_geoms
-    static = _static_geoms(model)
-    can_touch = ~(static[hand][:, None] & static[others][None, :])
-    base = float(model.geom_margin.max()) + _REACH_SLACK
+    base = geometry.base
     touched = np.zeros(len(mocap_pos), dtype=bool)
-    if (model.geom_type == mujoco.mjtGeom.mjGEOM_PLANE).any():
+    if geometry.table:
         touched |= mocap_pos[:, 2] + lowest < base
     far = np.array([0.0, 0.0, APPROACH_HEIGHT])
     mujoco.mj_setState(model, data, state, _STATE)
@@ -363,7 +417,7 @@ def _touching(
     gap = np.linalg.norm(centres[:, :, None, :] - target[None, None], axis=-1) - (
         rbound[hand][:, None] + rbound[others][None, :]
     )
-    suspects = (gap < reach[None]) & can_touch[None]
+    suspects = (gap < reach[None]) & geometry.can_touch[None]
     fromto = np.zeros(6)
     for i in np.flatnonzero(suspects.any(axis=(1, 2)) & ~touched):
         data.mocap_pos[scene.mocap_id] = mocap_pos[i]
@@ -400,10 +454,10 @@ def _approach(
     (:func:`_touching`).
     """
     model = scene.model
-    n_step = len(ctrl)
-    chunk = max(1, round(SETTLE_CHUNK / DT))
-    hold = max(1, round(SETTLE_HOLD / DT))
-    lanes = _Lanes.at_rest(state0, 1, hold, model.nv)
+    if len(mocap_quat) and np.abs(mocap_quat[:, 1:3]).max() > 1e-12:
+        raise ValueError("the approach is shared only by mounts turned about the vertical")
+    geometry = _TouchGeometry.of(scene)
+    lanes = _Lanes.at_rest(state0, 1, _HOLD_STEPS, model.nv)
     pos = np.array([[0.0, 0.0, APPROACH_HEIGHT]])
     quat = np.array([[1.0, 0.0, 0.0, 0.0]])
     active = np.zeros(1, dtype=int)
@@ -411,19 +465,17 @@ def _approach(
     pending = np.arange(len(mocap_pos))
     boundaries = []
     data = mujoco.MjData(model)
-    for c, start in enumerate(range(0, n_step, chunk)):
+    for c, start, stop in _chunks(len(ctrl)):
         if not (len(active) and len(pending)):
             break
         boundaries.append(lanes.copy())
         state = lanes.final[0].copy()
-        active, states = _advance(
-            scene, datas, lanes, active, start, min(start + chunk, n_step), ctrl, pos, quat
-        )
+        active, states = _advance(scene, datas, lanes, active, start, stop, ctrl, pos, quat)
         data.mocap_pos[scene.mocap_id] = pos[0]
         data.mocap_quat[scene.mocap_id] = quat[0]
-        moved, lowest = _travel(scene, data, state, states[0, :-1])
+        moved, lowest = _travel(scene, geometry, data, state, states[0, :-1])
         touched = _touching(
-            scene, data, state, moved, lowest, mocap_pos[pending], mocap_quat[pending]
+            scene, geometry, data, state, moved, lowest, mocap_pos[pending], mocap_quat[pending]
         )
         first[pending[touched]] = c
         pending = pending[~touched]
@@ -459,10 +511,8 @@ def _roll_until_settled(
         How many steps each grasp ran (the shared ones included).
     """
     model = scene.model
-    n, n_step = len(mocap_pos), len(ctrl)
-    chunk = max(1, round(SETTLE_CHUNK / DT))
-    hold = max(1, round(SETTLE_HOLD / DT))
-    lanes = _Lanes.at_rest(state0, n, hold, model.nv)
+    n = len(mocap_pos)
+    lanes = _Lanes.at_rest(state0, n, _HOLD_STEPS, model.nv)
     if share_approach:
         approach = _approach(scene, datas, state0, ctrl, mocap_pos, mocap_quat)
         first = approach.first
@@ -470,7 +520,7 @@ def _roll_until_settled(
     else:
         first = np.zeros(n, dtype=int)
     active = np.zeros(0, dtype=int)
-    for c, start in enumerate(range(0, n_step, chunk)):
+    for c, start, stop in _chunks(len(ctrl)):
         joining = np.flatnonzero(first == c)
         if len(joining):
             if share_approach:
@@ -480,15 +530,5 @@ def _roll_until_settled(
             if (first > c).any():
                 continue
             break
-        active, _ = _advance(
-            scene,
-            datas,
-            lanes,
-            active,
-            start,
-            min(start + chunk, n_step),
-            ctrl,
-            mocap_pos,
-            mocap_quat,
-        )
+        active, _ = _advance(scene, datas, lanes, active, start, stop, ctrl, mocap_pos, mocap_quat)
     return lanes.final, lanes.steps
