@@ -1,8 +1,9 @@
 """How far the simulated predictions move from one realisation of the simulated data to another.
 
 ``python -m hapnb.objects.prediction_spread`` repeats notebook 05's chain
-(:func:`hapnb.objects.scenario2.run_scenario2`) with other seeds: the dataset (10 repeats of every object and pose under ``DATASET_NOISE``), the describer
-(elbow, raised to unique descriptions, K up to 80, columns that are mostly noise left
+(:func:`hapnb.objects.scenario2.run_scenario2`) with other seeds: the dataset (10 repeats
+of every object and pose under ``DATASET_NOISE``), the describer (elbow, raised to unique
+descriptions, K up to 80, columns that are mostly noise left
 out), and Scenario 2 at ±20° (a bank of 50 grasps per object and pose, 100 trials per
 object, Algorithm 1 with hard elimination). Realisation r takes the seeds ``1 + 10 r``
 (dataset), ``2 + 10 r`` (bank) and ``3 + 10 r`` (trials); realisation 0 is notebook 05's
