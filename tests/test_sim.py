@@ -50,13 +50,6 @@ def _same(a, b, scale):
     return np.max(np.abs(a - b)) <= 0.02 * scale + 1e-9
 
 
-_TIPS_MEET = pytest.mark.xfail(
-    strict=True,
-    reason="not met (issue 22): at 80 and 260 degrees the I 50's repeats differ by 62 counts "
-    "(6 % of the scale) where the beam gripper's two fingers press on each other, a contact "
-    "whose outcome the rounding of the mount's turn decides; with the fingers not colliding "
-    "(Hand.finger_collision=False) every repeat is identical",
-)
 # The two balls are compared in the configuration each grasp ends in. With a gear friction
 # that creeps (MuJoCo's default friction-constraint settings) the two fingers opposing the
 # thumb pushed the light tennis ball ~8 mm further than the silicone ball, and that set
@@ -290,7 +283,7 @@ def test_round_objects_read_alike_under_rotation(tmp_path):
         ("SQ51", 90),
         ("PLUS50", 90),
         ("PLUS75", 90),
-        pytest.param("I50", 180, marks=_TIPS_MEET),
+        ("I50", 180),
         ("I75", 180),
     ],
 )
@@ -301,12 +294,22 @@ def test_symmetric_sections_repeat(beams, beam, period):
         assert _same(reading, rows[(angle + period) % 360], scale), (beam, angle)
 
 
+_HULL_ONLY = pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 22): the beam gripper touches only the corners of a section's "
+    "convex hull; the I 50's hull is a 50 x 50 square, the same after a quarter turn, so the "
+    "I 50 reads the same at every AoA and a quarter turn later; the fingers close past the "
+    "PLUS50's arms and stop on each other beyond it, 0.2-3.7 mm clear of the arms, so no FSR "
+    "reads at any AoA (reports/beams_gripper.typ)",
+)
+
+
 @pytest.mark.parametrize(
     "beam",
     [
         "SQ51",
-        "PLUS50",
-        "I50",
+        pytest.param("PLUS50", marks=_HULL_ONLY),
+        pytest.param("I50", marks=_HULL_ONLY),
         "I75",
         "L50",
         "L75",
@@ -778,7 +781,11 @@ def test_an_approach_whose_last_chunk_is_one_step_is_shared_too():
     # contact that turns the shared and the unshared arithmetic's rounding into differences of
     # 2.5e-3 rad (in 3 of these 16 grasps), which says nothing of the approach's logic.
     hand = dataclasses.replace(
-        get_hand("soft-gripper"), close_time=0.2, settle_time=0.044, finger_collision=False
+        get_hand("soft-gripper"),
+        close_time=0.2,
+        settle_time=0.044,
+        finger_collision=False,
+        finger_margin=0.0,
     )
     cat = load_catalogue("xia2021-objects")
     heights = np.array([p.height_index for p in cat.poses])

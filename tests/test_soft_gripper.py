@@ -8,6 +8,8 @@ overlap, no deep penetration of rigid members at any step). Each test prints its
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -121,13 +123,9 @@ def traces():
     return {g: trace_grasp("beams-table1", "soft-gripper", *g) for g in TRACED_GRASPS}
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not met: where the fingertips meet each other on the way (T50 at 90 degrees, the "
-    "PLUS50), they overlap by up to 0.85 mm for a step or two before the contact pushes them "
-    "apart (reports/beams_gripper.typ gives the depth and how many traced grasps pass 0.5 mm)",
-)
 def test_fingers_never_overlap_each_other_beyond_half_a_mm(traces):
+    # Without the fingers' contact margin (FINGER_MARGIN_MM) the distal phalanges met edge to
+    # edge at up to 1.4 mm per step and overlapped by 0.85 mm (T50 at 80-100 degrees).
     worst = max(traces, key=lambda g: traces[g].finger_depth_mm.max())
     depth = float(traces[worst].finger_depth_mm.max())
     print(f"deepest finger-finger overlap at any step: {depth:.2f} mm ({worst})")
@@ -139,3 +137,34 @@ def test_rigid_members_are_never_penetrated_beyond_1_mm(traces):
     depth = float(traces[worst].object_depth_mm.max())
     print(f"deepest penetration of a member at any step: {depth:.2f} mm ({worst})")
     assert depth <= 1.0
+
+
+def test_the_finger_margin_is_checked():
+    hand = soft_gripper()
+    with pytest.raises(ValueError, match="finger_margin"):
+        dataclasses.replace(hand, finger_margin=-1.0)
+    with pytest.raises(ValueError, match="finger_margin"):
+        dataclasses.replace(hand, finger_collision=False)
+
+
+def test_the_finger_shells_touch_only_the_other_finger():
+    # The finger-finger shells (capsules with the margin) are not hand geoms that can touch the
+    # member, and each collides with the other finger's shells alone.
+    from hapnb.sim import load_catalogue
+    from hapnb.sim.scene import build_scene
+
+    scene = build_scene(load_catalogue("beams-table1"), "I50", soft_gripper())
+    model = scene.model
+    shells = [g for g in range(model.ngeom) if model.geom(g).name.endswith("_shell")]
+    assert len(shells) == 4  # a capsule round each link
+    assert not set(shells) & set(scene.hand_geoms.tolist())
+    for g in shells:
+        assert model.geom_margin[g] == pytest.approx(1e-3)
+        for other in range(model.ngeom):
+            collides = (model.geom_contype[g] & model.geom_conaffinity[other]) or (
+                model.geom_contype[other] & model.geom_conaffinity[g]
+            )
+            same_finger = model.geom(other).name[:2] == model.geom(g).name[:2]
+            if collides:
+                assert other in shells
+                assert not same_finger

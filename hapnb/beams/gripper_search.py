@@ -290,7 +290,10 @@ def neighbourhood_search(
 def main(argv: Sequence[str] | None = None) -> None:
     """Repeat the search and print its table and the choice beside the defaults."""
     argparse.ArgumentParser(description=__doc__).parse_args(argv)
-    _chosen, _table = search_set_distance()
+    chosen, table = search_set_distance()
+    print(table.to_string(index=False))
+    defaults = (SET_DISTANCE_MM, FINGER_SPACING_MM)
+    print(f"chosen: {chosen} mm; the defaults: {defaults} mm")
 
 
 if __name__ == "__main__":

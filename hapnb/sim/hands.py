@@ -148,6 +148,16 @@ class Hand:
     finger_collision : bool, default=False
         Whether the links of different fingers collide with each other (links of one finger
         never do). On for the ReFlex, whose thumb closes between fingers 1 and 2.
+    finger_margin : float, default=0.0
+        With ``finger_collision``: the contact margin of the pairs of links of different
+        fingers, mm (MuJoCo's ``margin`` on explicit pairs). MuJoCo finds a contact once
+        two geoms overlap, and a fingertip closing at speed v moves ``v x timestep`` per
+        step: with no margin, fingers that meet on the way overlap by up to that travel
+        before the contact pushes them apart. With a margin the contact acts from that
+        distance on, so the fingers come to rest up to ``finger_margin`` apart instead of
+        overlapping. The fingers then meet through capsules round their links
+        (:func:`hapnb.sim.scene._add_shells` says why not their boxes). 0 keeps MuJoCo's
+        default (the links' boxes collide by their collision bits).
     palm_collision : bool, default=False
         Whether every link (and the fingertip) collides with the palm (explicit MuJoCo
         pairs: MuJoCo never collides a body with its parent). With ``finger_collision``
@@ -183,6 +193,7 @@ class Hand:
     drive: str = "torque"
     stroke_deg: float | None = None
     finger_collision: bool = False
+    finger_margin: float = 0.0
     palm_collision: bool = False
     sag_deg: float = 0.0
 
@@ -191,6 +202,10 @@ class Hand:
             raise ValueError(f"drive must be 'torque' or 'stroke'; got {self.drive!r}")
         if self.stroke_deg is not None and self.drive != "stroke":
             raise ValueError("stroke_deg is set only for a hand with drive='stroke'")
+        if not self.finger_margin >= 0.0:
+            raise ValueError(f"finger_margin must be >= 0 (mm); got {self.finger_margin!r}")
+        if self.finger_margin and not self.finger_collision:
+            raise ValueError("finger_margin is set only for a hand with finger_collision")
 
     def closed_target(self, finger: Finger) -> float:
         """The tendon target at the end of the closing ramp, radians (see ``drive``)."""

@@ -47,6 +47,7 @@ from .hands import Hand
 __all__ = [
     "DT",
     "E_RIGID",
+    "SHELL_DAMPRATIO",
     "T_RIGID",
     "T_SOFT",
     "Scene",
@@ -88,6 +89,15 @@ GEAR_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
 #: and over the table at several mm/s for as long as the grasp ran, and the fingers with it.
 #: A ratio r divides the friction rows' regulariser, hence that creep speed, by r.
 IMPRATIO = 30.0
+
+#: Damping ratio of the contacts between the fingers' shells (a hand with
+#: ``Hand.finger_margin``, :func:`_add_shells`), the pair on a rigid body's time constant.
+#: A calibration, made after results were seen, on the physics only (no accuracy was looked
+#: at): at MuJoCo's critical 1 a distal phalanx held between the other finger's tip and the
+#: steel (the L 50 at 100 and 170 degrees) chattered between the two contacts and was still
+#: turning at 0.32 rad/s when the hold ended; at 2, the value tried next, every beam grasp
+#: settled (4 also did). The two fingers meet polyurethane on polyurethane, a lossy pair.
+SHELL_DAMPRATIO = 2.0
 
 _MM = 1e-3
 # Collision bits (contype, conaffinity): the hand touches objects and the table, never itself;
@@ -277,8 +287,8 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
     for k, f in enumerate(hand.fingers):
         parent = mount
         pos = [f.base[0] * _MM, f.base[1] * _MM, f.base[2] * _MM]
-        if hand.finger_collision:
-            others = sum(b for i, b in enumerate(finger_bits) if i != k)
+        others = sum(b for i, b in enumerate(finger_bits) if i != k)
+        if hand.finger_collision and not hand.finger_margin:
             spec.default.geom.contype = _HAND_BITS[0] | finger_bits[k]
             spec.default.geom.conaffinity = _HAND_BITS[1] | others
             # A finger meets the other's rigid core (the printed backing): a pad on a rigid
@@ -326,6 +336,8 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
                     mass=0.001,
                     rgba=[0.3, 0.3, 0.35, 1],
                 )
+            if hand.finger_collision and hand.finger_margin:
+                _add_shells(body, f"{f.name}_l{j}", hand, length, finger_bits[k], others, f.side)
             tendon.wrap_joint(f"{f.name}_j{j}", 1.0)
             parent, pos = body, [length, 0, 0]
         act = spec.add_actuator(
@@ -346,6 +358,45 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
                 pair.condim = 3
                 pair.solref = list(contact_solref(math.inf, hand.skin_stiffness))
                 pair.solimp = list(SOLIMP)
+
+
+def _add_shells(
+    body: mujoco.MjsBody, name: str, hand: Hand, length: float, bit: int, others: int, side: int
+) -> None:
+    """A link's finger-finger collision shell: a capsule round its core and its tip.
+
+    With ``Hand.finger_margin`` the links of different fingers meet through these shells
+    alone (their own collision bits: they touch neither the object nor the table nor the
+    palm), at the shells' margin. The core's box does not serve: MuJoCo's box-box collider
+    misses contacts within the margin where two boxes meet edge to edge (it finds them face
+    to face), so two distal phalanges closing on each other at an angle met only once they
+    overlapped. A convex mesh of the box honoured the margin, but two flat faces pressed
+    together touch at one point that flips between their ends with rounding: the SQ 51 read
+    differently at 80 and 170 degrees, the same grasp by its symmetry. A capsule of the
+    core's half-thickness (pad included) along the link, whose rounded end is the tip, has
+    one contact point against another and an analytic collider that honours the margin; its
+    rounded edges are the cast fingers'. Massless, so the dynamics are the cores'.
+    """
+    half_t = hand.thickness / 2 * _MM
+    pad_t = hand.pad_thickness * _MM
+    radius = half_t + pad_t / 2
+    # Along the link (the capsule's own axis is its z): its rounded end is the tip's.
+    half = math.sqrt(0.5)
+    body.add_geom(
+        name=f"{name}_shell",
+        type=mujoco.mjtGeom.mjGEOM_CAPSULE,
+        size=[radius, length / 2, 0],
+        pos=[length / 2, -side * pad_t / 2, 0],
+        quat=[half, 0.0, half, 0.0],
+        contype=bit,
+        conaffinity=others,
+        margin=hand.finger_margin * _MM,
+        solref=[contact_solref(math.inf, hand.skin_stiffness)[0], SHELL_DAMPRATIO],
+        solimp=list(SOLIMP),
+        mass=0.0,
+        group=3,
+        rgba=[0.3, 0.3, 0.35, 0.0],
+    )
 
 
 _SCENES: dict[tuple, Scene] = {}
@@ -401,7 +452,10 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         | {model.body(name).id for name in ("sag",) if hand.sag_deg}
         | {model.body(f"{f.name}_l{j}").id for f in hand.fingers for j in range(len(f.links))}
     )
-    hand_geoms = np.flatnonzero(np.isin(geom_body, list(hand_bodies)))
+    # The hand's geoms that can touch the object or the table (not the finger-finger shells
+    # of a hand with ``finger_margin``, :func:`_add_shells`).
+    reaches = (model.geom_contype & _OBJECT_BITS[1]) | (model.geom_conaffinity & _OBJECT_BITS[0])
+    hand_geoms = np.flatnonzero(np.isin(geom_body, list(hand_bodies)) & (reaches != 0))
     return Scene(
         model=model,
         hand=hand,

@@ -383,7 +383,7 @@ def settle_grasps(
                 if a in table and b in link_of_geom:
                     touching[link_of_geom[b][0]] = True
                 if (
-                    a in hand_geoms
+                    (a in hand_geoms or a in link_of_geom)  # a link's shell too
                     and b in link_of_geom
                     and link_of_geom.get(a, (-1,))[0] != (link_of_geom[b][0])
                 ):

@@ -21,8 +21,8 @@ contact"), and a gravity sag left uncorrected. Here:
   once it has settled. The actuator reaches the joints through the elastomer finger body,
   taken as a strip in tension (:data:`DRIVE_SECTION_MM`) at a moment arm
   (:data:`DRIVE_ARM_MM`): that compliance is the servo's gain.
-* **Fingers collide** with each other (``finger_collision``), and the hand **sags**
-  (``sag_deg``, :data:`SAG_DEG`).
+* **Fingers collide** with each other (``finger_collision``, at a contact margin of
+  :data:`FINGER_MARGIN_MM`), and the hand **sags** (``sag_deg``, :data:`SAG_DEG`).
 
 The set distance and the finger spacing are not given by the paper; they are chosen by
 its criterion, the most FSRs in contact on average over the noise-free dataset
@@ -40,6 +40,7 @@ __all__ = [
     "DAMPING",
     "DRIVE_ARM_MM",
     "DRIVE_SECTION_MM",
+    "FINGER_MARGIN_MM",
     "FINGER_SPACING_MM",
     "FLEXURE_SECTION_MM",
     "SAG_DEG",
@@ -88,6 +89,16 @@ CLOSE_TIME = 0.8
 #: and the search, repeated, moved the set distance to 35 mm (3.99).
 ARMATURE = 3e-3
 DAMPING = 0.05
+#: Contact margin between the two fingers, mm (:attr:`hapnb.sim.hands.Hand.finger_margin`).
+#: A calibration, made after results were seen, on the physics only (no accuracy was looked
+#: at): where the fingertips meet each other on the way (T50 at 70-110 degrees, the PLUS50,
+#: :data:`hapnb.beams.gripper_search.TRACED_GRASPS`) they closed by up to 1.4 mm per 4 ms
+#: step (0.35 m/s each), and MuJoCo, finding a contact once the links overlap, let them
+#: overlap by up to 0.85 mm before pushing them apart. A margin m finds the contact from m
+#: on, so the overlap is at most 1.4 - m: 1.0 mm bounds it by 0.4 mm, under the 0.5 mm the
+#: simulator allows; the cost is that fingers pressed on each other rest up to 1 mm apart.
+#: (0.5 and 1.5 mm gave no overlap on the traced grasps either; the bound chose 1.0 mm.)
+FINGER_MARGIN_MM = 1.0
 #: Phalanx lengths, mm (estimates: a row of 6 and of 3 FSR 400s, 7.62 mm across, on a
 #: 9 mm pitch, with a margin at either end).
 PROXIMAL_MM = 58.0
@@ -220,5 +231,6 @@ def soft_gripper(
         drive="stroke",
         stroke_deg=STROKE_DEG,
         finger_collision=True,
+        finger_margin=FINGER_MARGIN_MM,
         sag_deg=SAG_DEG,
     )
