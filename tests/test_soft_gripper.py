@@ -13,6 +13,7 @@ import dataclasses
 import numpy as np
 import pytest
 
+from hapnb.beams.gripper_grasps import grasp_postures, hull_corners
 from hapnb.beams.gripper_search import TRACED_GRASPS, contact_table, neighbourhood_search
 from hapnb.sim import get_hand, simulate_grasps
 from hapnb.sim.soft_gripper import (
@@ -68,9 +69,11 @@ def contacts():
 
 @pytest.mark.xfail(
     strict=True,
-    reason="not met: the gripper chosen by the paper's criterion presses 4.0 FSRs on average "
-    "(reports/beams_gripper.typ); its phalanges are rigid and meet the flat faces at an "
-    "angle, so a face presses the FSRs near one end of a phalanx",
+    reason="not met: the gripper chosen by the paper's criterion presses 3.7 FSRs on average "
+    "(reports/beams_gripper.typ); its distal phalanges curl round the far corners of the "
+    "members' hulls first and the contact there opens the proximal joints beyond straight "
+    "(test_the_distal_phalanges_wrap_while_the_proximal_ones_open), so a proximal phalanx "
+    "seldom presses a face",
 )
 def test_mean_fsrs_in_contact_is_at_least_4_5(contacts):
     mean = float(contacts["pressed"].mean())
@@ -80,8 +83,8 @@ def test_mean_fsrs_in_contact_is_at_least_4_5(contacts):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="not met: about a tenth of the grasps press FSRs on both phalanges of a finger "
-    "(reports/beams_gripper.typ)",
+    reason="not met: about one grasp in twenty presses FSRs on both phalanges of a finger, "
+    "for the cause test_mean_fsrs_in_contact_is_at_least_4_5 names (reports/beams_gripper.typ)",
 )
 def test_most_grasps_touch_both_phalanges_of_a_finger(contacts):
     share = float(contacts["both_phalanges"].mean())
@@ -97,19 +100,85 @@ def test_more_fsrs_in_contact_than_the_pinch_gripper(contacts):
     assert mean > 3.5
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="not met: the distal phalanges meet the I sections' far corners and the proximal "
-    "ones miss the flanges at both AoAs (reports/beams_gripper.typ)",
+@pytest.mark.parametrize(
+    "beam",
+    [
+        pytest.param(
+            "I50",
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="not met, and physics rather than a bug: every contact of the I 50's "
+                "grasps lies on a corner of its section's convex hull, a 50 x 50 square that a "
+                "quarter turn leaves as it was (test_the_i50_is_touched_on_its_hull_corners), "
+                "so 0 and 90 degrees give the same grasp (reports/beams_gripper.typ)",
+            ),
+        ),
+        "I75",
+    ],
 )
-def test_i_sections_read_differently_at_0_and_90_degrees():
-    frame = simulate_grasps("beams-table1", "soft-gripper", objects=["I50", "I75"], poses=[0, 90])
+def test_i_sections_read_differently_at_0_and_90_degrees(beam):
+    frame = simulate_grasps("beams-table1", "soft-gripper", objects=[beam], poses=[0, 90])
     cols = [c for c in frame.columns if "_s" in c and c.startswith("f")]
-    for beam in ("I50", "I75"):
-        rows = frame[frame["object"] == beam].set_index("pose")[cols]
-        gap = int(np.abs(rows.loc[0].to_numpy() - rows.loc[90].to_numpy()).max())
-        print(f"{beam}: largest FSR difference between 0 and 90 degrees: {gap} counts")
-        assert gap > 0.02 * 1023
+    rows = frame.set_index("pose")[cols]
+    gap = int(np.abs(rows.loc[0].to_numpy() - rows.loc[90].to_numpy()).max())
+    print(f"{beam}: largest FSR difference between 0 and 90 degrees: {gap} counts")
+    assert gap > 0.02 * 1023
+
+
+def test_the_i_sections_hull_is_a_square_the_section_is_not():
+    # By hand: an I of flange width 50 and depth 50 fills the corners of its 50 x 50 bounding
+    # square, so its hull is that square (up to the flanges' 0.5 mm rounding); turned by 90
+    # degrees the hull maps onto itself, the section (flanges now across the web) does not.
+    corners = hull_corners("I50")
+    assert np.abs(np.abs(corners) - 25.0).min(axis=1).max() < 0.6
+    turned = corners @ np.array([[0.0, -1.0], [1.0, 0.0]])
+    nearest = np.linalg.norm(turned[:, None] - corners[None], axis=-1).min(axis=1)
+    assert nearest.max() < 1e-9
+    from hapnb.sim import load_catalogue
+
+    pieces = load_catalogue("beams-table1").object("I50").pieces[0]
+
+    def inside(point):
+        # In a convex piece (vertices counter-clockwise): left of every edge.
+        for piece in pieces:
+            v = np.asarray(piece.vertices)
+            edge, to_point = np.roll(v, -1, axis=0) - v, np.asarray(point) - v
+            if (edge[:, 0] * to_point[:, 1] - edge[:, 1] * to_point[:, 0] >= 0).all():
+                return True
+        return False
+
+    # The web (x = 0, |y| < 20) is steel, the channel beside it (y = 0, 5 < |x| < 25) is air;
+    # a quarter turn takes the one onto the other.
+    assert inside((0.0, 10.0))
+    assert not inside((10.0, 0.0))
+
+
+@pytest.fixture(scope="module")
+def postures():
+    return grasp_postures()
+
+
+def test_the_i50_is_touched_on_its_hull_corners(postures):
+    # The cause of the I 50's quarter-turn symmetry, measured: its grasps touch nothing but
+    # the corners of the hull.
+    i50 = postures[postures["object"] == "I50"]
+    share = float(i50["corner_share"].min())
+    print(f"I50: least share of a grasp's contacts on a hull corner: {share:.0%}")
+    assert share == 1.0
+
+
+def test_the_distal_phalanges_wrap_while_the_proximal_ones_open(postures):
+    # Why so few grasps press both phalanges of a finger: the distal phalanx curls round the
+    # member's far corners and the contact there opens the proximal joint beyond straight.
+    opened = float((postures["proximal_deg"] < 0).mean())
+    closed = float((postures["proximal_deg"] > 10).mean())
+    print(
+        f"fingers ending with the proximal joint opened: {opened:.0%}, closed by over 10 deg: "
+        f"{closed:.0%}; mean proximal {postures['proximal_deg'].mean():.1f} deg, distal "
+        f"{postures['distal_deg'].mean():.1f} deg"
+    )
+    assert postures["distal_deg"].mean() > 45.0
+    assert opened > 0.5
 
 
 def test_the_chosen_setting_beats_its_neighbours():
