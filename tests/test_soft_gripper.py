@@ -62,6 +62,26 @@ def test_the_gripper_is_the_papers():
         soft_gripper(set_distance=-1.0)
 
 
+def test_the_chain_of_support_pieces_by_hand():
+    # One link per FSR: 58 / 6 = 9.667 mm proximal links, 32 / 3 = 10.667 mm distal ones. The
+    # gap between two pieces, 9.667 - 7.62 = 2.047 mm, is a flexure of 24 x 5 mm:
+    # 9.3514e6 x 0.024 x 0.005^3 / (12 x 0.002047) = 1.1423 N m/rad; it closes when the inner
+    # corners meet, 2.047 mm over 6 + 1.25 mm: 0.2823 rad = 16.17 degrees.
+    hand = soft_gripper(backings="fsr")
+    links = hand.fingers[0].links
+    assert [link.tag for link in links] == ["proximal"] * 6 + ["distal"] * 3
+    assert all(len(link.sensors) == 1 for link in links)
+    assert links[1].length == pytest.approx(9.6667, abs=1e-4)
+    assert links[1].stiffness == pytest.approx(1.1423, rel=1e-3)
+    assert links[1].range_deg[1] == pytest.approx(16.17, abs=0.01)
+    assert links[0].stiffness == links[6].stiffness == pytest.approx(0.23379, rel=1e-4)
+    assert hand.tactile_columns == soft_gripper().tactile_columns
+    with pytest.raises(ValueError, match="proximal_segments"):
+        soft_gripper(backings="fsr", proximal_segments=2)
+    with pytest.raises(ValueError, match="backings"):
+        soft_gripper(backings="pad")
+
+
 @pytest.fixture(scope="module")
 def contacts():
     return contact_table(get_hand("soft-gripper"))

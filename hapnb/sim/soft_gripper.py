@@ -32,6 +32,8 @@ its criterion, the most FSRs in contact on average over the noise-free dataset
 
 from __future__ import annotations
 
+import math
+
 from .hands import Finger, Hand, Link
 from .scene import E_RIGID
 
@@ -43,6 +45,7 @@ __all__ = [
     "FINGER_MARGIN_MM",
     "FINGER_SPACING_MM",
     "FLEXURE_SECTION_MM",
+    "FSR_MM",
     "SAG_DEG",
     "SET_DISTANCE_MM",
     "SHORE_A",
@@ -162,11 +165,37 @@ def drive_stiffness(
     return shore_a_modulus(shore_a) * 1e6 * w * t * (arm_mm * 1e-3) ** 2 / length
 
 
+#: The FSR 400's diameter, mm (Interlink FSR 400 series data sheet): one support piece's length.
+FSR_MM = 7.62
+#: Core and pad thickness of a link, mm (as :func:`soft_gripper` builds it): a flexure between
+#: two support pieces lies at the core's middle, this far from the inner face plus half the pad.
+_CORE_MM, _PAD_MM = 12.0, 2.5
+
+
+def _backing_chain(k_joint: float) -> tuple[Link, ...]:
+    """The links of a finger with one support piece per FSR (``backings="fsr"``)."""
+    links = []
+    reach = _CORE_MM / 2 + _PAD_MM / 2  # from a flexure to the inner face, mm
+    for tag, total, n, first in (
+        ("proximal", PROXIMAL_MM, 6, (-20.0, 90.0)),
+        ("distal", DISTAL_MM, 3, (-10.0, 90.0)),
+    ):
+        length = total / n
+        gap = length - FSR_MM
+        k_gap = flexure_stiffness(section_mm=(FLEXURE_SECTION_MM[0], FLEXURE_SECTION_MM[1], gap))
+        closes = math.degrees(gap / reach)  # the pieces' inner corners meet
+        for j in range(n):
+            rng, stiff = (first, k_joint) if j == 0 else ((-5.0, closes), k_gap)
+            links.append(Link(length, (length / 2,), stiff, rng, tag))
+    return tuple(links)
+
+
 def soft_gripper(
     set_distance: float = SET_DISTANCE_MM,
     finger_spacing: float = FINGER_SPACING_MM,
     *,
     proximal_segments: int = 1,
+    backings: str = "phalanx",
 ) -> Hand:
     """The beam paper's soft gripper: 6 FSRs on each proximal, 3 on each distal phalanx.
 
@@ -176,6 +205,17 @@ def soft_gripper(
         From the palm to the member's centre, mm.
     finger_spacing : float
         Half the distance between the fingers' bases across the closing axis, mm.
+    proximal_segments : {1, 2, 3}, default=1
+        Rigid links per proximal phalanx, on flexures of the same section (a finer chain).
+    backings : {"phalanx", "fsr"}, default="phalanx"
+        What one rigid link is. ``"phalanx"``: a phalanx's printed backing, all its FSRs on
+        one link. ``"fsr"``: one printed support piece behind each FSR (the paper: FSRs
+        "backed with 3D printed support pieces"), so each phalanx is a chain of 6 or 3
+        links. The elastomer between two pieces is a flexure of :data:`FLEXURE_SECTION_MM`'s
+        width and thickness over the gap between them (the link's length less the FSR's
+        7.62 mm), which bends until the pieces' inner corners meet: by the gap over the
+        distance from the flexure to the inner face. The palm and phalanx joints keep
+        :data:`FLEXURE_SECTION_MM`. With ``proximal_segments=1`` only.
 
     Notes
     -----
@@ -189,6 +229,10 @@ def soft_gripper(
             raise ValueError(f"{name} must be a number > 0 (mm); got {value!r}")
     if proximal_segments not in (1, 2, 3):
         raise ValueError(f"proximal_segments must be 1, 2 or 3; got {proximal_segments!r}")
+    if backings not in ("phalanx", "fsr"):
+        raise ValueError(f"backings must be 'phalanx' or 'fsr'; got {backings!r}")
+    if backings == "fsr" and proximal_segments != 1:
+        raise ValueError("backings='fsr' makes its own chain: proximal_segments must be 1")
     k = flexure_stiffness()
     pitch = 9.0
     n_seg = int(proximal_segments)
@@ -205,17 +249,18 @@ def soft_gripper(
         for j in range(n_seg)
     )
     distal = Link(DISTAL_MM, tuple(7.0 + pitch * i for i in range(3)), k, (-10.0, 90.0), "distal")
+    links = _backing_chain(k) if backings == "fsr" else (*segments, distal)
     return Hand(
         name="soft-gripper",
         fingers=(
-            Finger("f1", (10.0, float(finger_spacing), 0.0), +1, (*segments, distal)),
-            Finger("f2", (10.0, -float(finger_spacing), 0.0), -1, (*segments, distal)),
+            Finger("f1", (10.0, float(finger_spacing), 0.0), +1, links),
+            Finger("f2", (10.0, -float(finger_spacing), 0.0), -1, links),
         ),
         object_distance=float(set_distance),
         width=FLEXURE_SECTION_MM[0],
-        thickness=12.0,
-        pad_length=7.62,
-        pad_thickness=2.5,
+        thickness=_CORE_MM,
+        pad_length=FSR_MM,
+        pad_thickness=_PAD_MM,
         open_angle=15.0,
         torque_limit=2.0,
         servo_gain=drive_stiffness(),
