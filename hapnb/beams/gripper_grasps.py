@@ -30,6 +30,7 @@ from hapnb.sim.simulate import settle_grasps
 from hapnb.sim.soft_gripper import soft_gripper
 
 __all__ = [
+    "CLOSED_DEG",
     "CORNER_MM",
     "LIMIT_DEG",
     "grasp_postures",
@@ -42,6 +43,8 @@ __all__ = [
 CORNER_MM = 1.5
 #: A joint this close to its upper limit (degrees) is at the limit.
 LIMIT_DEG = 1.0
+#: A proximal joint bent further than this (degrees) has closed on the member.
+CLOSED_DEG = 10.0
 
 
 def hull_corners(object_id: Any, catalogue: str = "beams-table1") -> np.ndarray:
@@ -143,15 +146,39 @@ def quarter_turns(
     return pd.DataFrame(rows)
 
 
-def postures_summary(postures: pd.DataFrame, turns: pd.DataFrame) -> dict[str, Any]:
-    """The figures the report states: :func:`grasp_postures` and :func:`quarter_turns`."""
+def postures_summary(
+    postures: pd.DataFrame,
+    turns: pd.DataFrame,
+    chain_contacts: pd.DataFrame,
+    chain_postures: pd.DataFrame,
+    chain_depths: pd.DataFrame,
+) -> dict[str, Any]:
+    """The figures the report states.
+
+    Parameters
+    ----------
+    postures, turns : DataFrame
+        :func:`grasp_postures` and :func:`quarter_turns` of the default gripper.
+    chain_contacts, chain_postures : DataFrame
+        :func:`hapnb.beams.gripper_search.contact_table` and :func:`grasp_postures` of the
+        chain of support pieces (``soft_gripper(backings="fsr")``) at the same setting.
+    chain_depths : DataFrame
+        :func:`hapnb.beams.gripper_search.step_depths` of that chain.
+    """
     per_grasp = postures.groupby(["object", "pose"], sort=False)["corner_share"].first()
     return {
+        "chain_mean_pressed": float(chain_contacts["pressed"].mean()),
+        "chain_both_phalanges_share": float(chain_contacts["both_phalanges"].mean()),
+        "chain_max_penetration_mm": float(chain_contacts["penetration_mm"].max()),
+        "chain_proximal_opened_share": float((chain_postures["proximal_deg"] < 0).mean()),
+        "chain_step_member_depth_mm": float(chain_depths["member_depth_mm"].max()),
+        "chain_step_finger_overlap_mm": float(chain_depths["finger_overlap_mm"].max()),
         "n_fingers": len(postures),
         "mean_proximal_deg": float(postures["proximal_deg"].mean()),
         "mean_distal_deg": float(postures["distal_deg"].mean()),
         "proximal_opened_share": float((postures["proximal_deg"] < 0).mean()),
-        "proximal_over_10_share": float((postures["proximal_deg"] > 10).mean()),
+        "proximal_over_10_share": float((postures["proximal_deg"] > CLOSED_DEG).mean()),
+        "closed_deg": CLOSED_DEG,
         "distal_at_limit_share": float(postures["distal_at_limit"].mean()),
         # None for a member no grasp touches.
         "corner_share_by_beam": {

@@ -26,6 +26,7 @@ from hapnb.beams.dataset import collected_aoas
 from hapnb.io.schema import sensor_columns_of
 from hapnb.sim import load_catalogue, simulate_grasps
 from hapnb.sim.hands import Hand
+from hapnb.sim.scene import SHELL_DAMPRATIO
 from hapnb.sim.soft_gripper import FINGER_SPACING_MM, SET_DISTANCE_MM, soft_gripper
 
 __all__ = [
@@ -247,6 +248,8 @@ def gripper_summary(
         "stroke_deg": sg.STROKE_DEG,
         "close_time_s": sg.CLOSE_TIME,
         "sag_deg": sg.SAG_DEG,
+        "finger_margin_mm": sg.FINGER_MARGIN_MM,
+        "shell_dampratio": SHELL_DAMPRATIO,
         "armature": sg.ARMATURE,
         "damping": sg.DAMPING,
         "proximal_mm": sg.PROXIMAL_MM,
