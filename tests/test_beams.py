@@ -210,7 +210,15 @@ def test_zero_noise_failures_are_physically_indistinguishable_starts(exact):
     failed = [r for r in runs[0.10] if table2_outcome(r, problem.groups) != "identified"]
     print(f"zero noise, tau 10%: {len(failed)} of 324 starts not identified")
     assert all(_has_twin(data, problem.beam_of(r.truth), problem.aoa_of(r.truth)) for r in failed)
-    assert table.iloc[0]["all_below"] == 0
+    # No vote above tau at the first glance only where at least 1 / tau labels read exactly
+    # alike: a tree fitted to exact data cannot split identical readings, so it votes for one
+    # of their k labels and one of them gets at least 1 / k of the votes.
+    flat = data.expected.reshape(-1, data.expected.shape[-1])
+    below = np.flatnonzero((votes > 0.10).sum(axis=1) == 0)
+    alike = [int((np.abs(flat - flat[h]).max(axis=1) <= 1e-9).sum()) for h in below]
+    print(f"starts with no vote above 10%: {len(below)}, each reading like {set(alike)} labels")
+    assert table.iloc[0]["all_below"] == len(below)
+    assert all(k >= 10 for k in alike)
 
 
 def test_table2_counts_each_start_by_its_own_run(exact):
