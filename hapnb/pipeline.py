@@ -170,6 +170,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
         outputs=(
             "results/beams_gripper.json",
             "results/beams_gripper_search.csv",
+            "results/beams_gripper_grasps.json",
             "results/beams_calibration.csv",
             "results/beams_single_glance.json",
             "results/beams_confusion_causes.json",
