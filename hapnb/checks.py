@@ -23,6 +23,7 @@ __all__ = [
     "check_callable",
     "check_choice",
     "check_count",
+    "check_distribution",
     "check_index",
     "check_int",
     "check_likelihood",
@@ -192,6 +193,22 @@ def check_likelihood(value: object, name: str = "likelihood") -> np.ndarray:
             "every row P(. | hypothesis, action) must sum to 1"
         )
     return lik
+
+
+def check_distribution(name: str, value: object, n: int, what: str = "") -> np.ndarray:
+    """A probability vector of ``n`` entries (``what`` says what they are over).
+
+    Every entry is finite and >= 0 and the entries sum to 1 (within :data:`SUM_TOLERANCE`).
+    """
+    p = check_table(name, value, ndim=1)
+    check_matching(name, p.size, n, what or f"{n} probabilities")
+    if (p < 0).any():
+        i = int(np.argmax(p < 0))
+        raise ValueError(f"{name} has a negative probability {p[i]:g} at index {i}")
+    total = float(p.sum())
+    if abs(total - 1.0) > SUM_TOLERANCE:
+        raise ValueError(f"{name} sums to {total:.6g}; a probability vector must sum to 1")
+    return p
 
 
 def check_matching(name: str, size: int, expected: int, what: str) -> None:

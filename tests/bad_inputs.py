@@ -1133,6 +1133,222 @@ def _catalogue_cases() -> list[Case]:
     ]
 
 
+def _reading_model() -> Any:
+    """A Gaussian reading model of two classes in two features, fitted once."""
+    from hapnb.strategies.reading_likelihood import Candidate, fit_reading_likelihood
+
+    rng = np.random.default_rng(0)
+    x = np.r_[rng.normal(0, 1, (20, 2)), rng.normal(3, 1, (20, 2))]
+    return fit_reading_likelihood(x, np.repeat([0, 1], 20), candidates=[Candidate("gaussian")])[0]
+
+
+def _practice() -> tuple[np.ndarray, np.ndarray]:
+    rng = np.random.default_rng(1)
+    return rng.normal(0, 1, (12, 2)), np.repeat([0, 1], 6)
+
+
+def _reading_cases() -> list[Case]:
+    """The reading-vector identifier, its EIG and the reliability tables."""
+    from hapnb.strategies.reading_identifier import (
+        ReadingEIGPolicy,
+        ReadingGain,
+        ReadingIdentifier,
+        class_table,
+    )
+    from hapnb.strategies.reading_likelihood import (
+        Candidate,
+        ReadingLikelihood,
+        fit_reading_likelihood,
+        held_out_class_log_loss,
+        held_out_log_likelihood,
+    )
+    from hapnb.strategies.reliability import (
+        posterior_steps,
+        reliability_frame,
+        reliability_summary,
+        reliability_table,
+        stopped_at,
+    )
+
+    x, y = _practice()
+    table = np.array([[0], [1]])
+    one = [(np.array([0.5, 0.995]), np.array([False, True]))]
+    return [
+        Case(
+            "reading-kernel-bandwidth-0",
+            lambda t: Candidate("kernel", 0.0),
+            ("kernel", "0"),
+            new=True,
+        ),
+        Case(
+            "reading-student-t-nu-2",
+            lambda t: Candidate("student-t", 2.0),
+            ("student-t", "2"),
+            new=True,
+        ),
+        Case(
+            "reading-bandwidth-text",
+            lambda t: Candidate("kernel", "wide"),
+            ("kernel", "wide"),
+            new=True,
+        ),
+        Case(
+            "reading-gaussian-with-parameter",
+            lambda t: Candidate("gaussian", 0.5),
+            ("gaussian", "0.5"),
+            new=True,
+        ),
+        Case(
+            "reading-candidates-a-string",
+            lambda t: fit_reading_likelihood(x, y, candidates="kernel"),
+            ("candidates", "'kernel'"),
+            new=True,
+        ),
+        Case(
+            "reading-n-classes-text",
+            lambda t: fit_reading_likelihood(x, y, n_classes="2"),
+            ("n_classes", "'2'"),
+            new=True,
+        ),
+        Case(
+            "reading-spreads-text",
+            lambda t: fit_reading_likelihood(x, y, rivals=[0, 0], spreads=["wide"]),
+            ("spreads[0]", "'wide'"),
+            new=True,
+        ),
+        Case(
+            "reading-held-out-candidate-a-string",
+            lambda t: held_out_log_likelihood(x, y, "gaussian"),
+            ("candidate", "'gaussian'"),
+            new=True,
+        ),
+        Case(
+            "reading-held-out-spread-negative",
+            lambda t: held_out_class_log_loss(x, y, Candidate("gaussian"), [0, 0], spreads=[-1.0]),
+            ("spreads[0]", "-1"),
+            new=True,
+        ),
+        Case(
+            "reading-model-not-fitted",
+            lambda t: ReadingLikelihood(Candidate("gaussian")).log_density([[0.0, 0.0]]),
+            ("not fitted", "fit"),
+            new=True,
+        ),
+        Case(
+            "reading-of-5-features-for-a-2-feature-model",
+            lambda t: _reading_model().log_density(np.ones((3, 5))),
+            ("readings", "5", "2"),
+            new=True,
+        ),
+        Case(
+            "reading-class-outside-the-model",
+            lambda t: _reading_model().log_density([[0.0, 0.0]], [5]),
+            ("classes", "5", "0..1"),
+            new=True,
+        ),
+        Case(
+            "reading-with-a-missing-value",
+            lambda t: _reading_model().log_density([[np.nan, 1.0]]),
+            ("readings", "nan"),
+            new=True,
+        ),
+        Case(
+            "reading-identifier-action-outside",
+            lambda t: ReadingIdentifier(_reading_model(), table).update(3, [0.0, 0.0]),
+            ("action", "3", "0..0"),
+            new=True,
+        ),
+        Case(
+            "reading-identifier-observation-of-3",
+            lambda t: ReadingIdentifier(_reading_model(), table).update(0, [0.0, 0.0, 0.0]),
+            ("observation", "3", "2"),
+            new=True,
+        ),
+        Case(
+            "reading-identifier-groups-as-text",
+            lambda t: ReadingIdentifier(_reading_model(), table, groups=["a", "b"]),
+            ("groups",),
+            new=True,
+        ),
+        Case(
+            "reading-identifier-confidence-text",
+            lambda t: ReadingIdentifier(_reading_model(), table, confidence="high"),
+            ("confidence", "'high'"),
+            new=True,
+        ),
+        Case(
+            "reading-gain-seed-text",
+            lambda t: ReadingGain(_reading_model(), table, seed="a"),
+            ("seed", "'a'"),
+            new=True,
+        ),
+        Case(
+            "reading-gain-belief-of-1-for-2",
+            lambda t: ReadingGain(_reading_model(), table).gains([1.0]),
+            ("belief", "1", "2"),
+            new=True,
+        ),
+        Case(
+            "reading-gain-belief-negative",
+            lambda t: ReadingGain(_reading_model(), table).gains([1.5, -0.5]),
+            ("belief", "-0.5"),
+            new=True,
+        ),
+        Case(
+            "reading-gain-belief-summing-to-0.6",
+            lambda t: ReadingGain(_reading_model(), table).gains([0.3, 0.3]),
+            ("belief", "0.6"),
+            new=True,
+        ),
+        Case("reading-policy-without-gain", lambda t: ReadingEIGPolicy(None), ("gain",), new=True),
+        Case(
+            "class-table-of-minus-1", lambda t: class_table(-1, 2), ("n_hypotheses", "-1"), new=True
+        ),
+        Case(
+            "reliability-stated-nan",
+            lambda t: reliability_table([np.nan, 0.5], [True, False]),
+            ("stated", "missing"),
+            new=True,
+        ),
+        Case(
+            "reliability-correct-as-numbers",
+            lambda t: reliability_table([0.5, 0.7], [0.5, 1.0]),
+            ("correct", "float64"),
+            new=True,
+        ),
+        Case(
+            "reliability-level-text",
+            lambda t: stopped_at(one, "high"),
+            ("level", "'high'"),
+            new=True,
+        ),
+        Case(
+            "reliability-steps-not-pairs",
+            lambda t: reliability_summary([np.array([0.5])]),
+            ("steps[0]", "pair"),
+            new=True,
+        ),
+        Case(
+            "reliability-frame-of-a-list",
+            lambda t: reliability_frame([1, 2]),
+            ("table", "list"),
+            new=True,
+        ),
+        Case(
+            "posterior-steps-of-no-identifier",
+            lambda t: posterior_steps(None, None),
+            ("identifier", "NoneType"),
+            new=True,
+        ),
+        Case(
+            "reading-stop-at-the-level-exactly",
+            lambda t: stopped_at([(np.array([0.5, 0.99]), np.array([False, True]))], 0.99),
+            check=lambda r: r[2].tolist() == [True] and r[1].tolist() == [True],
+            new=True,
+        ),
+    ]
+
+
 def all_cases() -> list[Case]:
     """Every case of the table."""
     return [
@@ -1150,4 +1366,5 @@ def all_cases() -> list[Case]:
         *_type_cases(),
         *_file_cases(),
         *_catalogue_cases(),
+        *_reading_cases(),
     ]

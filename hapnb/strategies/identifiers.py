@@ -28,7 +28,7 @@ __all__ = [
 ]
 
 
-def _check_groups(groups: object, n_hypotheses: int) -> np.ndarray | None:
+def check_groups(groups: object, n_hypotheses: int) -> np.ndarray | None:
     """``groups`` as a 1-D array of non-negative integers, one per hypothesis (or None)."""
     if groups is None:
         return None
@@ -70,7 +70,7 @@ class EliminationIdentifier:
                 f"got shape {self.labels.shape}"
             )
         self.n_hypotheses = self.labels.shape[0]
-        self.groups = _check_groups(self.groups, self.n_hypotheses)
+        self.groups = check_groups(self.groups, self.n_hypotheses)
         self.reset()
 
     def reset(self) -> None:
@@ -186,7 +186,7 @@ class BayesIdentifier(PosteriorStop):
         self.n_hypotheses = self.likelihood.shape[1]
         with np.errstate(divide="ignore"):  # an impossible observation has log P = -inf
             self._log_lik = np.log(self.likelihood)
-        self.groups = _check_groups(self.groups, self.n_hypotheses)
+        self.groups = check_groups(self.groups, self.n_hypotheses)
         if self.groups is None:
             self.groups = np.arange(self.n_hypotheses)
         self.reset()

@@ -34,14 +34,14 @@ grows, and is stated).
 from __future__ import annotations
 
 import inspect
-import numbers
 from dataclasses import dataclass, field, fields
 
 import numpy as np
 import numpy.typing as npt
 from scipy.special import xlogy
 
-from hapnb.strategies.identifiers import PosteriorStop, log_normalised
+from hapnb.checks import check_count, check_distribution, check_index, check_int, check_number
+from hapnb.strategies.identifiers import PosteriorStop, check_groups, log_normalised
 from hapnb.strategies.protocols import Identifier, Memoryless, Observation
 from hapnb.strategies.reading_likelihood import (
     CANDIDATES,
@@ -66,6 +66,8 @@ def class_table(n_hypotheses: int, n_actions: int) -> np.ndarray:
     The objects' case: an object at a pose. (On the beams a hypothesis at a shift shows
     another start's class: :attr:`hapnb.beams.method.BeamProblem.shifted`.)
     """
+    n_hypotheses = check_count("n_hypotheses", n_hypotheses)
+    n_actions = check_count("n_actions", n_actions)
     return np.arange(n_hypotheses * n_actions).reshape(n_hypotheses, n_actions)
 
 
@@ -119,24 +121,21 @@ class ReadingIdentifier(PosteriorStop):
     def __post_init__(self) -> None:
         self.model = _check_model(self.model)
         self.class_of = _check_class_of(self.class_of, self.model.n_classes_)
-        if isinstance(self.confidence, bool) or not (
-            isinstance(self.confidence, numbers.Real) and 0 < self.confidence < 1
-        ):
-            raise ValueError(f"confidence must lie in (0, 1); got {self.confidence!r}")
+        self.confidence = check_number(
+            "confidence", self.confidence, low=0, high=1, low_open=True, high_open=True
+        )
         self.n_hypotheses = self.class_of.shape[0]
+        self.groups = check_groups(self.groups, self.n_hypotheses)
         if self.groups is None:
             self.groups = np.arange(self.n_hypotheses)
-        self.groups = np.asarray(self.groups)
-        if self.groups.shape != (self.n_hypotheses,):
-            raise ValueError(
-                f"groups must have one entry per hypothesis ({self.n_hypotheses}); "
-                f"got shape {self.groups.shape}"
-            )
         self.reset()
 
     def update(self, action: int, observation: Observation) -> None:
         """Multiply in p(readings | class_of[h, action]) for every hypothesis h."""
-        x = np.asarray(observation, dtype=float).reshape(1, -1)
+        action = check_index("action", action, self.class_of.shape[1], "class_of's actions")
+        x = self.model.check_readings(observation, "observation")
+        if len(x) != 1:
+            raise ValueError(f"observation must be one reading vector; got {len(x)} rows")
         ll = self.model.log_density(x, self.class_of[:, action])[0]
         self.log_post = log_normalised(self.log_post + ll)
 
@@ -171,12 +170,10 @@ class ReadingGain:
     def __post_init__(self) -> None:
         self.model = _check_model(self.model)
         self.class_of = _check_class_of(self.class_of, self.model.n_classes_)
-        for name in ("n_samples", "max_cells"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, numbers.Integral) or v < 2:
-                raise ValueError(f"{name} must be an integer >= 2; got {v!r}")
-        if not 0 <= self.tail < 0.5:
-            raise ValueError(f"tail must lie in [0, 0.5); got {self.tail!r}")
+        self.n_samples = check_int("n_samples", self.n_samples, low=2)
+        self.max_cells = check_int("max_cells", self.max_cells, low=2)
+        self.seed = check_int("seed", self.seed, low=0)
+        self.tail = check_number("tail", self.tail, low=0, high=0.5, high_open=True)
         self._memo: dict[bytes, tuple[np.ndarray, np.ndarray]] = {}
         rng = np.random.default_rng(self.seed)
         # The classes seen at each action, as one "rival set" per distinct set of classes:
@@ -245,7 +242,7 @@ class ReadingGain:
         error : ndarray of shape (n_actions,)
             ``Z`` standard errors of the draws plus the truncation bound.
         """
-        pi = np.asarray(belief, dtype=float)
+        pi = check_distribution("belief", belief, self.class_of.shape[0], "one per hypothesis")
         key = pi.tobytes()
         if key in self._memo:  # every identification's first decision is at the same prior
             return self._memo[key]
@@ -282,6 +279,12 @@ class ReadingEIGPolicy(Memoryless):
     """
 
     gain: ReadingGain
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.gain, ReadingGain):
+            raise TypeError(
+                f"gain must be a ReadingGain (model, class_of); got {type(self.gain).__name__}"
+            )
 
     def gains(self, identifier: Identifier) -> np.ndarray:
         """Estimated EIG of every action."""

@@ -24,7 +24,6 @@ left out, and the best mean over folds wins. Nothing about identification is loo
 from __future__ import annotations
 
 import copy
-import numbers
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -34,6 +33,8 @@ import numpy.typing as npt
 import pandas as pd
 from scipy.linalg import solve_triangular
 from scipy.special import gammaln, logsumexp
+
+from hapnb.checks import check_int, check_number, check_table, show
 
 __all__ = [
     "CANDIDATES",
@@ -46,12 +47,38 @@ __all__ = [
 ]
 
 
+_FAMILIES = ("gaussian", "student-t", "class-gaussian", "kernel")
+
+
 @dataclass(frozen=True)
 class Candidate:
     """One candidate model: a family and its one parameter (NaN for none)."""
 
     family: str
     parameter: float = float("nan")
+
+    def __post_init__(self) -> None:
+        if self.family not in _FAMILIES:
+            raise ValueError(f"unknown candidate {self!r}; families: {_FAMILIES}")
+        if self.family == "gaussian":
+            if not (isinstance(self.parameter, float) and np.isnan(self.parameter)):
+                raise ValueError(f"gaussian takes no parameter; got {show(self.parameter)}")
+            return
+        low, high = {"student-t": (2.0, None), "class-gaussian": (0.0, 1.0), "kernel": (0.0, None)}[
+            self.family
+        ]
+        what = {
+            "student-t": "degrees of freedom nu (> 2: a finite covariance)",
+            "class-gaussian": "a shrinkage in (0, 1]",
+            "kernel": "a bandwidth > 0",
+        }[self.family]
+        try:
+            check_number(
+                f"{self.family}'s parameter", self.parameter, low=low, high=high, low_open=True
+            )
+        except (TypeError, ValueError) as err:
+            raise type(err)(f"{self.family} needs {what}: {err}") from None
+        object.__setattr__(self, "parameter", float(self.parameter))
 
     @property
     def name(self) -> str:
@@ -70,7 +97,6 @@ CANDIDATES: tuple[Candidate, ...] = (
     *(Candidate("kernel", h) for h in (0.2, 0.35, 0.5, 0.7, 1.0)),
 )
 
-_FAMILIES = ("gaussian", "student-t", "class-gaussian", "kernel")
 #: Ridge added to the pooled covariance, relative to its mean variance, so that a
 #: direction without within-class spread does not divide by zero (a numerical guard).
 _RIDGE = 1e-6
@@ -114,19 +140,23 @@ class ReadingLikelihood:
     _chol_logdet: np.ndarray | None = field(init=False, repr=False, default=None)
 
     def fit(
-        self, readings: npt.ArrayLike, classes: npt.ArrayLike, n_classes: int
+        self, readings: npt.ArrayLike, classes: npt.ArrayLike, n_classes: int | None = None
     ) -> ReadingLikelihood:
-        """Fit on practice grasps (see :func:`fit_reading_likelihood` for the checks).
+        """Fit on practice grasps (checked as :func:`fit_reading_likelihood` checks them).
 
         Parameters
         ----------
         readings : array-like of shape (n_grasps, n_features)
         classes : array-like of int, shape (n_grasps,)
             The class of each grasp, in 0 .. n_classes - 1; every class at least 2 grasps.
-        n_classes : int
+        n_classes : int, optional
+            ``max(classes) + 1`` by default.
         """
-        x = np.asarray(readings, dtype=float)
-        y = np.asarray(classes)
+        x, y, n_classes = _check_inputs(readings, classes, n_classes)
+        return self._fit(x, y, n_classes)
+
+    def _fit(self, x: np.ndarray, y: np.ndarray, n_classes: int) -> ReadingLikelihood:
+        """:meth:`fit` on checked inputs (a held-out fold may leave a class one grasp)."""
         family, p = self.candidate.family, self.candidate.parameter
         self.n_classes_ = n_classes
         count = np.bincount(y, minlength=n_classes).astype(float)
@@ -161,6 +191,47 @@ class ReadingLikelihood:
         """Readings in the whitened space, shape (n, n_features)."""
         return (np.asarray(readings, dtype=float) - self.mean_) @ self.transform_
 
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "centres_"):
+            raise ValueError(
+                f"this ReadingLikelihood ({self.candidate.name}) is not fitted: call fit() "
+                "or fit_reading_likelihood() first"
+            )
+
+    def check_readings(self, readings: npt.ArrayLike, name: str = "readings") -> np.ndarray:
+        """``readings`` as a finite (n, n_features) array of this model's features.
+
+        A single reading vector (n_features,) becomes one row.
+        """
+        self._check_fitted()
+        try:
+            x = np.asarray(readings, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError(
+                f"{name} must be numbers (n, n_features); got {show(readings)}"
+            ) from None
+        x = check_table(name, x.reshape(1, -1) if x.ndim == 1 else x, ndim=2)
+        if x.shape[1] != self.mean_.size:
+            raise ValueError(
+                f"{name} have {x.shape[1]} features; the model was fitted on {self.mean_.size}"
+            )
+        return x
+
+    def check_classes(self, classes: npt.ArrayLike, name: str = "classes") -> np.ndarray:
+        """``classes`` as a 1-D integer array of this model's classes (0 .. n_classes - 1)."""
+        self._check_fitted()
+        cls = np.asarray(classes)
+        if cls.ndim != 1 or not (np.issubdtype(cls.dtype, np.integer) or cls.size == 0):
+            raise ValueError(
+                f"{name} must be a 1-D array of integer class ids; got {show(classes)}"
+            )
+        if cls.size and (cls.min() < 0 or cls.max() >= self.n_classes_):
+            bad = int(cls[(cls < 0) | (cls >= self.n_classes_)][0])
+            raise ValueError(
+                f"{name} holds class {bad}; the model knows classes 0..{self.n_classes_ - 1}"
+            )
+        return cls
+
     def log_density(
         self, readings: npt.ArrayLike, classes: npt.ArrayLike | None = None
     ) -> np.ndarray:
@@ -176,8 +247,8 @@ class ReadingLikelihood:
         -------
         ndarray of shape (n, n_classes scored)
         """
-        x = np.atleast_2d(np.asarray(readings, dtype=float))
-        cls = np.arange(self.n_classes_) if classes is None else np.asarray(classes)
+        x = self.check_readings(readings)
+        cls = np.arange(self.n_classes_) if classes is None else self.check_classes(classes)
         return self.log_density_z(self.whiten(x), cls) + self.log_det_
 
     def log_density_z(self, z: np.ndarray, classes: np.ndarray) -> np.ndarray:
@@ -232,7 +303,11 @@ class ReadingLikelihood:
 
         ``spread`` is one factor for every class, or one per class (n_classes,).
         """
-        new = np.asarray(spread, dtype=float)
+        self._check_fitted()
+        try:
+            new = np.asarray(spread, dtype=float)
+        except (TypeError, ValueError):
+            raise TypeError(f"spread must be a number or numbers; got {show(spread)}") from None
         if new.ndim > 1 or (new.ndim == 1 and new.shape != (self.n_classes_,)):
             raise ValueError(f"spread must be a number or one per class ({self.n_classes_})")
         if not (new > 0).all():
@@ -320,7 +395,7 @@ def _check_inputs(
     try:
         x = np.asarray(readings, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError("readings must be numeric (n_grasps, n_features)") from None
+        raise TypeError("readings must be numeric (n_grasps, n_features)") from None
     if x.ndim != 2 or x.shape[0] == 0 or x.shape[1] == 0:
         raise ValueError(
             f"readings must be a non-empty (n_grasps, n_features) array; got {x.shape}"
@@ -333,9 +408,9 @@ def _check_inputs(
         raise ValueError(f"classes must have one entry per grasp ({len(x)}); got shape {y.shape}")
     if not np.issubdtype(y.dtype, np.integer) or (y.size and y.min() < 0):
         raise ValueError("classes must be non-negative integer class ids")
-    n = int(y.max()) + 1 if n_classes is None else n_classes
-    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1 or y.max() >= n:
-        raise ValueError(f"n_classes must be an integer above every class id; got {n_classes!r}")
+    n = int(y.max()) + 1 if n_classes is None else check_int("n_classes", n_classes, low=1)
+    if y.max() >= n:
+        raise ValueError(f"n_classes must be above every class id ({int(y.max())}); got {n}")
     count = np.bincount(y, minlength=n)
     if count.min() < 2:
         raise ValueError(
@@ -348,6 +423,22 @@ def _check_inputs(
             f"covariance of {x.shape[1]} features; more practice grasps are needed"
         )
     return x, y, int(n)
+
+
+def _check_candidate(candidate: object) -> Candidate:
+    if not isinstance(candidate, Candidate):
+        raise TypeError(
+            f"candidate must be a Candidate (e.g. Candidate('kernel', 0.5)); got {show(candidate)}"
+        )
+    return candidate
+
+
+def _check_spreads(spreads: object) -> list[float]:
+    if isinstance(spreads, str) or not isinstance(spreads, Sequence | np.ndarray):
+        raise TypeError(f"spreads must be a sequence of numbers; got {show(spreads)}")
+    if len(spreads) == 0:
+        raise ValueError("spreads is empty; give at least one spread (1: the density as fitted)")
+    return [check_number(f"spreads[{i}]", v, low=0, low_open=True) for i, v in enumerate(spreads)]
 
 
 def _folds(classes: np.ndarray, n_folds: int) -> np.ndarray:
@@ -375,6 +466,8 @@ def held_out_log_likelihood(
     every training part); the model, whitening included, is fitted on the other folds.
     """
     x, y, n = _check_inputs(readings, classes, n_classes)
+    candidate = _check_candidate(candidate)
+    n_folds = check_int("n_folds", n_folds, low=2)
     fold = _folds(y, min(n_folds, int(np.bincount(y, minlength=n).min())))
     total = 0.0
     for f in np.unique(fold):
@@ -388,7 +481,7 @@ def held_out_log_likelihood(
             )
         if in_train.min() < 2 and candidate.family == "class-gaussian":
             return float("-inf")  # a class covariance needs two grasps
-        part.fit(x[train], y[train], n)
+        part._fit(x[train], y[train], n)
         ll = part.log_density_own(part.whiten(x[test]), y[test])
         total += float(ll.sum() + part.log_det_ * ll.size)
     return total / len(x)
@@ -425,6 +518,9 @@ def held_out_class_log_loss(
         order of ``rivals``' values).
     """
     x, y, n = _check_inputs(readings, classes, n_classes)
+    candidate = _check_candidate(candidate)
+    n_folds = check_int("n_folds", n_folds, low=2)
+    spreads = _check_spreads(spreads)
     riv = np.asarray(rivals)
     grp = np.arange(n) if groups is None else np.asarray(groups)
     if riv.shape != (n,) or grp.shape != (n,):
@@ -434,7 +530,7 @@ def held_out_class_log_loss(
     loss = np.zeros((len(spreads), names.size))
     for f in np.unique(fold):
         train, test = fold != f, fold == f
-        part = ReadingLikelihood(candidate).fit(x[train], y[train], n)
+        part = ReadingLikelihood(candidate)._fit(x[train], y[train], n)
         z, yt = part.whiten(x[test]), y[test]
         for i, spread in enumerate(spreads):
             wide = part.widened(spread)
@@ -514,20 +610,14 @@ def fit_reading_likelihood(
     np.int64(0)
     """
     x, y, n = _check_inputs(readings, classes, n_classes)
-    if isinstance(n_folds, bool) or not isinstance(n_folds, numbers.Integral) or n_folds < 2:
-        raise ValueError(f"n_folds must be an integer >= 2; got {n_folds!r}")
-    cands = list(candidates)
+    n_folds = check_int("n_folds", n_folds, low=2)
+    if isinstance(candidates, str | Candidate) or not isinstance(candidates, Sequence | tuple):
+        raise TypeError(f"candidates must be a sequence of Candidate; got {show(candidates)}")
+    cands = [_check_candidate(c) for c in candidates]
     if not cands:
         raise ValueError("candidates is empty")
-    for c in cands:
-        if not isinstance(c, Candidate) or c.family not in _FAMILIES:
-            raise ValueError(f"unknown candidate {c!r}; families: {_FAMILIES}")
-        if c.family == "student-t" and not c.parameter > 2:
-            raise ValueError(f"student-t needs nu > 2 (a finite covariance); got {c.parameter}")
-        if c.family == "class-gaussian" and not 0 < c.parameter <= 1:
-            raise ValueError(f"class-gaussian needs a shrinkage in (0, 1]; got {c.parameter}")
-        if c.family == "kernel" and not c.parameter > 0:
-            raise ValueError(f"kernel needs a bandwidth > 0; got {c.parameter}")
+    if rivals is not None:
+        spreads = _check_spreads(spreads)
     # One candidate leaves nothing to choose: it is not scored (NaN).
     scores = (
         [held_out_log_likelihood(x, y, c, n_classes=n, n_folds=n_folds) for c in cands]
@@ -545,12 +635,9 @@ def fit_reading_likelihood(
         }
     )
     table["spread"] = np.nan
-    model = ReadingLikelihood(cands[best]).fit(x, y, n)
+    model = ReadingLikelihood(cands[best])._fit(x, y, n)
     if rivals is None:
         return model, table
-    spreads = [float(v) for v in spreads]
-    if not spreads or min(spreads) <= 0:
-        raise ValueError(f"spreads must be positive numbers; got {spreads}")
     loss = held_out_class_log_loss(
         x, y, cands[best], rivals, groups=groups, spreads=spreads, n_classes=n, n_folds=n_folds
     )

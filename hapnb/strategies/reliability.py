@@ -28,6 +28,7 @@ import numpy as np
 import numpy.typing as npt
 import pandas as pd
 
+from hapnb.checks import check_number, check_table, show
 from hapnb.stats import wilson_interval
 from hapnb.strategies.loop import Run
 from hapnb.strategies.protocols import Identifier
@@ -66,8 +67,21 @@ def posterior_steps(
     stated : ndarray of shape (r.grasps,)
     correct : ndarray of bool, shape (r.grasps,)
     """
+    for method in ("reset", "update", "belief"):
+        if not callable(getattr(identifier, method, None)):
+            raise TypeError(
+                f"identifier must be an Identifier (reset, update, belief); "
+                f"got {type(identifier).__name__}"
+            )
+    if not isinstance(r, Run):
+        raise TypeError(f"r must be a Run (hapnb.strategies.loop.run); got {type(r).__name__}")
     identifier.reset()
     g = np.arange(identifier.n_hypotheses) if groups is None else np.asarray(groups)
+    if g.shape != (identifier.n_hypotheses,) or not np.issubdtype(g.dtype, np.integer):
+        raise ValueError(
+            f"groups must hold one integer group id per hypothesis ({identifier.n_hypotheses}); "
+            f"got {show(groups)}"
+        )
     stated = np.empty(r.grasps)
     correct = np.empty(r.grasps, dtype=bool)
     for i, (action, obs) in enumerate(zip(r.actions, r.observations, strict=True)):
@@ -79,17 +93,39 @@ def posterior_steps(
 
 
 def _check(stated: npt.ArrayLike, correct: npt.ArrayLike) -> tuple[np.ndarray, np.ndarray]:
-    s = np.asarray(stated, dtype=float).ravel()
-    c = np.asarray(correct, dtype=bool).ravel()
+    try:
+        s = np.asarray(stated, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise TypeError(
+            f"stated must be posteriors (numbers in [0, 1]); got {show(stated)}"
+        ) from None
+    c = np.asarray(correct).ravel()
+    if c.size and c.dtype != bool:
+        raise TypeError(f"correct must be booleans (right or wrong); got dtype {c.dtype}")
+    c = c.astype(bool)
     if s.shape != c.shape:
         raise ValueError(f"stated and correct differ in length: {s.size} and {c.size}")
-    if s.size and (np.nanmin(s) < 0 or np.nanmax(s) > 1 + 1e-9):
+    if s.size and not np.isfinite(s).all():
+        raise ValueError(f"stated has a missing value at index {int(np.argmax(~np.isfinite(s)))}")
+    if s.size and (s.min() < 0 or s.max() > 1 + 1e-9):
         raise ValueError("stated posteriors must lie in [0, 1]")
     return s, c
 
 
+def _check_steps(steps: object) -> list[tuple[np.ndarray, np.ndarray]]:
+    """``steps`` as a list of (stated, correct) pairs of equal lengths."""
+    if isinstance(steps, str) or not isinstance(steps, Sequence):
+        raise TypeError(f"steps must be a list of (stated, correct) pairs; got {show(steps)}")
+    out = []
+    for i, pair in enumerate(steps):
+        if not isinstance(pair, tuple | list) or len(pair) != 2:
+            raise ValueError(f"steps[{i}] must be a (stated, correct) pair; got {show(pair)}")
+        out.append(_check(*pair))
+    return out
+
+
 def _bins(s: np.ndarray, edges: Sequence[float]) -> np.ndarray:
-    e = np.asarray(edges, dtype=float)
+    e = check_table("edges", edges, ndim=1)
     if e.ndim != 1 or e.size < 2 or (np.diff(e) <= 0).any() or e[0] > 0 or e[-1] < 1:
         raise ValueError(f"edges must increase from <= 0 to >= 1; got {list(edges)}")
     return np.clip(np.searchsorted(e, s, side="right") - 1, 0, e.size - 2)
@@ -171,8 +207,8 @@ def stopped_at(
     stopped : ndarray of bool
         Whether it reached ``level`` within its measurements.
     """
-    if not 0 < level < 1:
-        raise ValueError(f"level must lie in (0, 1); got {level!r}")
+    level = check_number("level", level, low=0, high=1, low_open=True, high_open=True)
+    steps = _check_steps(steps)
     stated, correct, stopped = [], [], []
     for s, c in steps:
         hit = np.flatnonzero(s >= level)
@@ -201,6 +237,8 @@ def reliability_summary(
         ``stopped_at_level`` (share that reached it) and ``grasps_at_level`` (mean
         measurements to the stop, or to the end).
     """
+    level = check_number("level", level, low=0, high=1, low_open=True, high_open=True)
+    steps = _check_steps(steps)
     stated = np.concatenate([s for s, _ in steps]) if steps else np.array([])
     correct = np.concatenate([c for _, c in steps]) if steps else np.array([], bool)
     last_s = np.array([s[-1] for s, _ in steps if s.size])
@@ -247,6 +285,11 @@ def reliability_frame(
         at each identification's last measurement) and the columns of
         :func:`reliability_table`.
     """
+    if not isinstance(table, pd.DataFrame):
+        raise TypeError(f"table must be a DataFrame of comparison rows; got {type(table).__name__}")
+    missing = [k for k in keys if k not in table.columns]
+    if missing:
+        raise ValueError(f"table has no column(s) {missing} (keys); it has {list(table.columns)}")
     if "steps" not in table.columns:
         raise ValueError("the comparison rows have no 'steps' column (no Bayesian pair)")
     parts = []
