@@ -489,6 +489,118 @@ def test_beam_method(seed, data):
         refused(lambda: VotesIdentifier(votes, g, tau), "groups")
 
 
+# --- The reading-vector identifier, its EIG and the reliability tables ------------------------
+
+
+@settings(FUZZ, max_examples=30)
+@given(
+    seed=st.integers(0, 2**16),
+    n_classes=st.integers(2, 4),
+    n_features=st.integers(1, 3),
+    per_class=st.integers(4, 8),
+    data=st.data(),
+)
+def test_reading_identifier(seed, n_classes, n_features, per_class, data):
+    from hapnb.strategies.reading_identifier import (
+        ReadingEIGPolicy,
+        ReadingGain,
+        ReadingIdentifier,
+    )
+    from hapnb.strategies.reading_likelihood import Candidate, fit_reading_likelihood
+    from hapnb.strategies.reliability import reliability_table, stopped_at
+
+    rng = np.random.default_rng(seed)
+    centres = 20.0 * rng.normal(size=(n_classes, n_features))  # far apart against spread 1
+    y = np.repeat(np.arange(n_classes), per_class)
+    x = centres[y] + rng.normal(size=(y.size, n_features))
+    family = data.draw(st.sampled_from([Candidate("gaussian"), Candidate("kernel", 0.5)]))
+    model, _ = fit_reading_likelihood(x, y, candidates=[family])
+    # One action; hypothesis h shows class h.
+    class_of = np.arange(n_classes)[:, None]
+    truth = data.draw(integers(0, n_classes - 1))
+    ident = ReadingIdentifier(model, class_of)
+    ident.update(data.draw(integers(0, 0)), centres[truth])
+    belief = ident.belief()
+    gain, error = ReadingGain(model, class_of, n_samples=8).gains(np.full(n_classes, 1 / n_classes))
+    valid(
+        np.isclose(belief.sum(), 1.0)
+        and int(np.argmax(belief)) == truth
+        and gain.shape == error.shape == (1,)
+        and gain[0] <= np.log(n_classes) + error[0] + 1e-9
+        and gain[0] >= -error[0] - 1e-9,
+        f"belief {belief}, truth {truth}, gain {gain} +- {error}",
+    )
+    stated = data.draw(st.lists(st.floats(0, 1), min_size=1, max_size=6))
+    table = reliability_table(stated, [True] * len(stated))
+    valid(int(table["n"].sum()) == len(stated), f"{table}")
+
+    bad = data.draw(
+        st.sampled_from(
+            [
+                "readings",
+                "classes",
+                "n_folds",
+                "observation",
+                "action",
+                "belief",
+                "n_samples",
+                "gain",
+                "level",
+                "stated",
+            ]
+        )
+    )
+    if bad == "readings":
+        r_bad = data.draw(
+            st.sampled_from(
+                [
+                    x[:, 0, None, None],
+                    "x",
+                    x[:0],
+                    np.where(np.arange(x.size).reshape(x.shape) == 0, np.nan, x),
+                ]
+            )
+        )
+        refused(lambda: fit_reading_likelihood(r_bad, y), "readings")
+    elif bad == "classes":
+        c_bad = data.draw(
+            st.sampled_from([y[:-1], y.astype(float) + 0.5, y - 1, np.zeros_like(y).astype(str)])
+        )
+        refused(lambda: fit_reading_likelihood(x, c_bad), "classes")
+    elif bad == "n_folds":
+        f_bad = data.draw(st.sampled_from([*BAD_COUNTS, 1]))
+        refused(lambda: fit_reading_likelihood(x, y, n_folds=f_bad), "n_folds")
+    elif bad == "observation":
+        o_bad = data.draw(st.sampled_from([np.zeros(n_features + 1), [np.nan] * n_features, "ab"]))
+        refused(lambda: ReadingIdentifier(model, class_of).update(0, o_bad), "observation")
+    elif bad == "action":
+        a_bad = data.draw(st.sampled_from([1, -1, 2.5, "0", None]))
+        refused(lambda: ReadingIdentifier(model, class_of).update(a_bad, centres[0]), "action")
+    elif bad == "belief":
+        b_bad = data.draw(
+            st.sampled_from(
+                [
+                    np.ones(n_classes),
+                    np.ones(n_classes + 1) / (n_classes + 1),
+                    np.r_[1.5, -0.5, np.zeros(n_classes - 2)],
+                    [np.nan] * n_classes,
+                ]
+            )
+        )
+        refused(lambda: ReadingGain(model, class_of, n_samples=4).gains(b_bad), "belief")
+    elif bad == "n_samples":
+        n_bad = data.draw(st.sampled_from([*BAD_COUNTS, 1]))
+        refused(lambda: ReadingGain(model, class_of, n_samples=n_bad), "n_samples")
+    elif bad == "gain":
+        refused(lambda: ReadingEIGPolicy(data.draw(st.sampled_from([None, model, 3]))), "gain")
+    elif bad == "level":
+        l_bad = data.draw(st.sampled_from(BAD_LEVELS))
+        refused(lambda: stopped_at([(np.array([0.5]), np.array([True]))], l_bad), "level")
+    else:
+        s_bad = data.draw(st.sampled_from([[1.5], [-0.1], [np.nan], ["a"]]))
+        refused(lambda: reliability_table(s_bad, [True]), "stated")
+
+
 def test_fuzz_counts():
     """The totals over the module (when it runs whole): cases run, and not one break."""
     if not COUNTS["valid"]:
