@@ -416,3 +416,55 @@ def test_variance_policy_ties_and_its_stop():
     stop = VariancePolicy(expected, stop_when_uninformative=True)
     assert stop.choose(All(), np.ones(4, dtype=bool), rng) == 0
     assert stop.choose(All(), np.array([False, True, True, False]), rng) is None
+
+
+def test_placement_noise_is_symmetric_and_bounded_by_its_levels():
+    from hapnb.sim.noise import Noise, placement_draws
+
+    n = 20_000
+    noise = Noise(
+        orientation_error=20.0, position_offset=3.0, jitter_angle=1.0, jitter_position=0.5
+    )
+    orient, offset, jit_a, jit_p = placement_draws(noise, n, np.random.default_rng(5))
+    assert orient.shape == (n,)
+    assert offset.shape == (n, 2)
+    assert jit_a.shape == (n,)
+    assert jit_p.shape == (n, 2)
+    # Uniform on [-20, 20]: inside the bounds, reaching both ends, mean 0 within 4 standard
+    # errors (20 / sqrt(3 n) = 0.082), as many above 0 as below.
+    assert -20.0 <= orient.min() < -19.9
+    assert 19.9 < orient.max() <= 20.0
+    assert abs(orient.mean()) < 4 * 20.0 / np.sqrt(3 * n)
+    assert abs((orient > 0).mean() - 0.5) < 4 * 0.5 / np.sqrt(n)
+    assert np.abs(offset).max() <= 3.0
+    assert offset.min() < -2.99
+    assert offset.max() > 2.99
+    assert np.abs(offset.mean(axis=0)).max() < 4 * 3.0 / np.sqrt(3 * n)
+    # Normal jitter: mean 0 and its standard deviation, each within 4 standard errors.
+    assert abs(jit_a.mean()) < 4 * 1.0 / np.sqrt(n)
+    assert abs(jit_a.std() - 1.0) < 4 * 1.0 / np.sqrt(2 * n)
+    assert abs(jit_p.std() - 0.5) < 4 * 0.5 / np.sqrt(2 * 2 * n)
+    assert abs((jit_p > 0).mean() - 0.5) < 4 * 0.5 / np.sqrt(2 * n)
+
+
+def test_placement_draws_scale_one_unit_draw_in_a_fixed_order():
+    from hapnb.sim.noise import Noise, placement_draws
+
+    rng = np.random.default_rng(11)
+    u = rng.uniform(-1.0, 1.0, 4)
+    v = rng.uniform(-1.0, 1.0, (4, 2))
+    a = rng.standard_normal(4)
+    p = rng.standard_normal((4, 2))
+    got = placement_draws(
+        Noise(orientation_error=20.0, position_offset=2.0, jitter_angle=1.5, jitter_position=0.5),
+        4,
+        np.random.default_rng(11),
+    )
+    for drawn, want in zip(got, (20.0 * u, 2.0 * v, 1.5 * a, 0.5 * p), strict=True):
+        np.testing.assert_array_equal(drawn, want)
+    # Levels of zero give exact zeros, and the draws after them do not move.
+    zero = placement_draws(Noise(jitter_position=0.5), 4, np.random.default_rng(11))
+    assert not zero[0].any()
+    assert not zero[1].any()
+    assert not zero[2].any()
+    np.testing.assert_array_equal(zero[3], 0.5 * p)

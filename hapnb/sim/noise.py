@@ -6,7 +6,9 @@ import math
 import numbers
 from dataclasses import dataclass, fields
 
-__all__ = ["Noise"]
+import numpy as np
+
+__all__ = ["Noise", "placement_draws"]
 
 
 @dataclass(frozen=True)
@@ -52,3 +54,29 @@ class Noise:
                 raise ValueError(
                     f"noise level {f.name} must be a finite number >= 0; got {value!r}"
                 )
+
+
+def placement_draws(
+    noise: Noise, n: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The placement noise of ``n`` grasps, drawn in one fixed order whatever the levels.
+
+    Returns
+    -------
+    orientation : ndarray of shape (n,)
+        Uniform on [-orientation_error, orientation_error], degrees.
+    offset : ndarray of shape (n, 2)
+        Uniform on [-position_offset, position_offset] along each hand axis, mm.
+    jitter_angle : ndarray of shape (n,)
+        Normal, mean 0, standard deviation ``jitter_angle``, degrees.
+    jitter_position : ndarray of shape (n, 2)
+        Normal, mean 0, standard deviation ``jitter_position``, mm.
+
+    Every draw is symmetric about 0: a level scales a fixed unit draw, so levels of 0 give
+    exact zeros and the same ``rng`` state gives the same unit draws at every level.
+    """
+    orientation = rng.uniform(-1.0, 1.0, n) * noise.orientation_error
+    offset = rng.uniform(-1.0, 1.0, (n, 2)) * noise.position_offset
+    jitter_angle = rng.standard_normal(n) * noise.jitter_angle
+    jitter_position = rng.standard_normal((n, 2)) * noise.jitter_position
+    return orientation, offset, jitter_angle, jitter_position

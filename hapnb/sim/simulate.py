@@ -42,7 +42,7 @@ from . import cache as _cache
 from .catalogue import Catalogue, load_catalogue
 from .hand_names import get_hand
 from .hands import Hand
-from .noise import Noise
+from .noise import Noise, placement_draws
 from .scene import DT, Scene, build_scene, grasp_height
 from .settling import _STATE, _finger_speed, _object_speed, _roll_until_settled
 
@@ -705,10 +705,7 @@ def simulate_grasps(
     rows = [(o, p, t) for o in chosen_objects for p in chosen_poses for t in range(int(repeats))]
     n = len(rows)
     # Randomness, in a fixed order, whatever the levels are.
-    orient = rng.uniform(-1.0, 1.0, n) * noise.orientation_error
-    offset = rng.uniform(-1.0, 1.0, (n, 2)) * noise.position_offset
-    jit_a = rng.standard_normal(n) * noise.jitter_angle
-    jit_p = rng.standard_normal((n, 2)) * noise.jitter_position
+    orient, offset, jit_a, jit_p = placement_draws(noise, n, rng)
     angle = np.array([p.angle for _, p, _ in rows]) + orient + jit_a
     shift = offset + jit_p
     height_index = np.array([p.height_index for _, p, _ in rows])
