@@ -149,8 +149,9 @@ class Hand:
         Whether the links of different fingers collide with each other (links of one finger
         never do). On for the ReFlex, whose thumb closes between fingers 1 and 2.
     finger_margin : float, default=0.0
-        With ``finger_collision``: the contact margin of the pairs of links of different
-        fingers, mm (MuJoCo's ``margin`` on explicit pairs). MuJoCo finds a contact once
+        With ``finger_collision``: the contact margin between links of different fingers,
+        mm (MuJoCo's geom ``margin``, on shells that touch the other finger only). MuJoCo
+        finds a contact once
         two geoms overlap, and a fingertip closing at speed v moves ``v x timestep`` per
         step: with no margin, fingers that meet on the way overlap by up to that travel
         before the contact pushes them apart. With a margin the contact acts from that

@@ -375,7 +375,9 @@ def _add_shells(
     differently at 80 and 170 degrees, the same grasp by its symmetry. A capsule of the
     core's half-thickness (pad included) along the link, whose rounded end is the tip, has
     one contact point against another and an analytic collider that honours the margin; its
-    rounded edges are the cast fingers'. Massless, so the dynamics are the cores'.
+    rounded edges are the cast fingers'. It is as tall as it is thick, not as tall as the
+    finger is wide: the fingers close in one plane (both sag alike), where they meet. Massless,
+    so the dynamics are the cores'.
     """
     half_t = hand.thickness / 2 * _MM
     pad_t = hand.pad_thickness * _MM

@@ -24,6 +24,12 @@ contact"), and a gravity sag left uncorrected. Here:
 * **Fingers collide** with each other (``finger_collision``, at a contact margin of
   :data:`FINGER_MARGIN_MM`), and the hand **sags** (``sag_deg``, :data:`SAG_DEG`).
 
+A second model, ``soft_gripper(backings="fsr")``, makes each FSR's printed support piece a
+link of its own (the paper: FSRs "backed with 3D printed support pieces"), a chain of 6 and 3
+links per finger with the elastomer between the pieces as flexures; by the paper's criterion
+it presses fewer FSRs than the two phalanges (``reports/beams_gripper.typ`` compares them), so
+it is not the default.
+
 The set distance and the finger spacing are not given by the paper; they are chosen by
 its criterion, the most FSRs in contact on average over the noise-free dataset
 (:mod:`hapnb.beams.gripper_search`), and the chosen values are the defaults here
