@@ -63,7 +63,7 @@ base, is checked at every reproduce against its four neighbours, by the same cri
 #gr.search_chosen.map(str).join(", ")]):
 
 #table(columns: 7, align: right,
-  [set distance (mm)], [half-spacing (mm)], [mean FSRs pressed], [both phalanges of a finger], [deepest penetration (mm)], [stood back], [chosen],
+  table.header([set distance (mm)], [half-spacing (mm)], [mean FSRs pressed], [both phalanges of a finger], [deepest penetration (mm)], [stood back], [chosen]),
   ..gsearch.map(r => (r.set_distance_mm, r.finger_spacing_mm, f2(float(r.mean_pressed)), pc1(float(r.both_phalanges_share)),
     f2(float(r.max_penetration_mm)), pc1(float(r.standoff_share)), if r.chosen == "True" [yes] else [])).flatten(),
 )
@@ -126,7 +126,7 @@ curve (`hapnb.sim.defaults.BEAM_NOISE`). Nothing is calibrated to an accuracy.
 *Predictions before and after*, beside the paper:
 
 #table(columns: 5, align: (left, right, right, right, right),
-  [prediction], [paper], [pinch gripper (noise-free)], [the paper's gripper, boxes meeting (stated noise)], [the paper's gripper (stated noise)],
+  table.header([prediction], [paper], [pinch gripper (noise-free)], [the paper's gripper, boxes meeting (stated noise)], [the paper's gripper (stated noise)]),
   [single-glance accuracy, #sgg.n_pairs pairs], [#str(calc.round(100 * pbg.single_glance.accuracy_324, digits: 2))%], [#pc1(pinch.accuracy_324)], [#pc1(boxf.accuracy_324)], [#pc1(sgg.accuracy_324)],
   [single-glance accuracy, #sgg.n_unique_pairs pairs], [#pc1(pbg.single_glance.accuracy_207)], [#pc1(pinch.accuracy_207)], [#pc1(boxf.accuracy_207)], [#pc1(sgg.accuracy_207)],
   [confused pairs among the #sgg.n_unique_pairs], [#pbg.single_glance.confused_pairs_207], [#pinch.confused_pairs_207], [#boxf.confused_pairs_207], [#ccg.confused_pairs_207],
