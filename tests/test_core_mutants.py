@@ -475,3 +475,98 @@ def test_random_grasps_distribution_first_column_is_one_grasp_by_hand():
     np.testing.assert_allclose(pmf[:, 2], [1.0, 0.5, 0.5])
     # A lone object is identified before any grasp: all its mass sits at 0 grasps.
     np.testing.assert_allclose(random_grasps_distribution(np.array([[0, 1]])), [[1.0, 0.0, 0.0]])
+
+
+# --- Survivors of the full run of the default subset ------------------------------------------
+
+
+def test_ranking_ties_within_the_tolerance_given_keep_index_order():
+    from hapnb.strategies.ties import best_first, first_best_rows
+
+    # 1 - 1e-6 and 1 are tied within 1e-3 (index order: 0 first), not within the default 1e-12.
+    assert best_first([1.0 - 1e-6, 1.0, 0.5], tol=1e-3).tolist() == [0, 1, 2]
+    assert best_first([1.0 - 1e-6, 1.0, 0.5]).tolist() == [1, 0, 2]
+    assert first_best_rows([[1.0 - 1e-6, 1.0]], tol=1e-3).tolist() == [0]
+    assert first_best_rows([[1.0 - 1e-6, 1.0]]).tolist() == [1]
+
+
+def test_costs_after_reads_the_first_move_row_for_none_and_minus_one():
+    from hapnb.strategies.policies import costs_after
+
+    # Row 0 of a cost table is the first move; row k + 1 the moves after action k.
+    table = np.array([[1.0, 1.0], [0.5, 2.0], [3.0, 0.25]])
+    assert costs_after(table, None).tolist() == [1.0, 1.0]
+    assert costs_after(table, -1).tolist() == [1.0, 1.0]
+    assert costs_after(table, 1).tolist() == [3.0, 0.25]
+    assert costs_after(table, [0, 1]).tolist() == [[0.5, 2.0], [3.0, 0.25]]
+
+
+def test_variance_policy_never_chooses_an_unavailable_action():
+    # Two candidates; action 0 tells them apart most (variance 1 against 0.25), but it is
+    # not available: the policy must take action 1.
+    expected = np.array([[[0.0], [0.0]], [[2.0], [1.0]]])
+    policy = VariancePolicy(expected)
+    got = policy.choose(
+        _Candidates([True, True]), np.array([False, True]), np.random.default_rng(0)
+    )
+    assert got == 1
+
+
+def test_start_at_passes_the_loops_generator_on():
+    from hapnb.strategies.policies import RandomPolicy, StartAt
+
+    available = np.ones(6, dtype=bool)
+    ident = _Candidates([True, True])
+    # After the fixed first action the wrapped random policy draws with the loop's generator:
+    # the same draws as RandomPolicy with a generator in the same state.
+    policy = StartAt(RandomPolicy(), first=2)
+    rng = np.random.default_rng(5)
+    got = [policy.choose(ident, available, rng) for _ in range(4)]
+    ref = np.random.default_rng(5)
+    want = [2] + [int(ref.choice(np.arange(6))) for _ in range(3)]
+    assert got == want
+
+
+def test_observing_passes_a_reading_vector_on_whole():
+    from hapnb.strategies.identifiers import Observing
+
+    class Record:
+        def update(self, action, observation):
+            self.seen = (action, observation)
+
+    inner = Record()
+    Observing(inner, np.array([[0.5, 1.5], [2.0, 3.0]])).update(1, 1)
+    assert inner.seen[0] == 1
+    assert np.asarray(inner.seen[1]).tolist() == [2.0, 3.0]
+    # A 1-D lookup gives a Python int (a code).
+    Observing(inner, np.array([4, 7])).update(0, 1)
+    assert inner.seen == (0, 7)
+    assert type(inner.seen[1]) is int
+
+
+def test_select_smoothing_warns_at_the_grid_end_from_the_callers_line():
+    import warnings
+
+    from hapnb.strategies.likelihood import select_smoothing
+
+    # Six repeats spread evenly over three neighbouring clusters: the widest kernel fits
+    # the left-out repeats best, the grid's end.
+    obs = np.array([[[0, 1, 2, 0, 1, 2]]])
+    centres = [[0.0], [1.0], [2.0]]
+    with pytest.warns(UserWarning, match="widen the grid") as caught:
+        best = select_smoothing(obs, centres, bandwidths=(0.0, 10.0))
+    assert best.bandwidth == 10.0
+    assert caught[0].filename == __file__
+    # One bandwidth leaves nothing to choose: no warning.
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert select_smoothing(obs, centres, bandwidths=(10.0,)).bandwidth == 10.0
+
+
+def test_leave_one_out_names_its_two_repeats():
+    from hapnb.strategies.likelihood import leave_one_out_log_likelihood
+
+    with pytest.raises(
+        ValueError, match=r"^leave-one-out needs at least 2 repeats per \(object, pose\)$"
+    ):
+        leave_one_out_log_likelihood(np.array([[[0]]]), 2, 0.5)

@@ -772,3 +772,70 @@ def test_figure6_baseline_sd_is_the_sample_sd_over_trials():
     grasps = base[base["object"] == 1]["grasps"].to_numpy()
     assert table.loc[1, "baseline_sd"] == pytest.approx(np.std(grasps, ddof=1))
     assert grasps.std(ddof=1) != pytest.approx(grasps.std(ddof=2)) or grasps.std() == 0
+
+
+# --- Survivors of the full run of the default subset ------------------------------------------
+
+
+def test_compare_with_printed_tolerance_is_a_twentieth_of_the_last_place():
+    # decimals = 2: a printed value within 0.05 * 0.01 = 5e-4 of the rounded one matches,
+    # one beyond does not (4.9e-4 and 5.1e-4 off 0.26).
+    computed = pd.DataFrame([[0.26, 0.26]], index=["o"], columns=["c1", "c2"])
+    printed = pd.DataFrame([[0.26 + 4.9e-4, 0.26 + 5.1e-4]], index=["o"], columns=["c1", "c2"])
+    out = compare_with_printed(computed, printed)
+    assert out["matching"] == 1
+    assert [m["column"] for m in out["mismatches"]] == ["c2"]
+
+
+def _two_beams():
+    from hapnb.beams.method import BeamProblem
+
+    n = 72  # 2 beams x 36 AoAs; hypothesis h = beam * 36 + start AoA shows class h + shift
+    return BeamProblem(
+        ["A", "B"],
+        [f"{b}@{a}" for b in "AB" for a in range(-170, 190, 10)],
+        np.arange(n),
+        (np.arange(n)[:, None] // 36) * 36 + (np.arange(n)[:, None] + np.arange(36)) % 36,
+        np.random.default_rng(0).random((n, 36, 3)),
+    )
+
+
+def test_threshold_sweep_gives_up_after_ten_glances_by_default():
+    from hapnb.beams.method import threshold_sweep
+
+    # Every class gets the same vote 1/72 > tau: no glance narrows anything, so every start
+    # is unresolved when the paper's budget of 10 glances runs out.
+    problem = _two_beams()
+    votes = np.full((72, 72), 1 / 72)
+    table, runs = threshold_sweep(problem, votes, taus=(0.005,), progress=False)
+    assert table.loc[0, "unresolved"] == 72
+    assert {r.grasps for r in runs[0.005]} == {10}
+
+
+def test_votes_identifier_keeps_the_same_beam_when_nothing_is_consistent():
+    from hapnb.beams.method import VotesIdentifier
+
+    votes = np.zeros((3, 72))
+    votes[0, 0] = 1.0  # glance 0: class A@0 only
+    votes[1, 7] = votes[1, 36 + 3] = 0.5  # then A@7 and B@3: after a shift of 1, starts 6 and 38
+    votes[2, 36 + 5] = 1.0  # or B@5 only: start 36 + 4 = 40, another beam
+    ident = VotesIdentifier(votes, np.arange(72), 0.3)
+    ident.update(0, 0)
+    assert np.flatnonzero(ident.candidates_).tolist() == [0]
+    ident.update(1, 1)
+    # Neither 6 nor 38 is consistent with start 0; 6 is on start 0's beam, 38 is not.
+    assert np.flatnonzero(ident.candidates_).tolist() == [6]
+    ident.update(1, 2)
+    # No candidate's beam is seen: everything seen (start 40) is kept.
+    assert np.flatnonzero(ident.candidates_).tolist() == [40]
+
+
+def test_fsr_gains_are_clipped_to_half_and_one_and_a_half():
+    from hapnb.sim.sensors import FSR
+
+    # A spread of 10: nearly every draw lies beyond [0.5, 1.5] and is clipped to its ends.
+    g = FSR(turn_on_n=0.2, half_scale_n=1.0, full_scale=1023, gain_spread=10.0).gains(400, seed=3)
+    assert g.min() == 0.5
+    assert g.max() == 1.5
+    z = np.random.default_rng(3).standard_normal(400)
+    np.testing.assert_array_equal(g, np.clip(1 + 10.0 * z, 0.5, 1.5))
