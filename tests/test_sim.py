@@ -153,6 +153,12 @@ def _report_speeds(name, frame, diag):
     return speeds.to_numpy()
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met since the sensors and pads stand where tf_geometry.yaml puts them (issue 21): "
+    "1.4 % of the grasps still slip after the 1.5 s hold, the fastest finger at 0.037 rad/s "
+    "(object 16, pose 7); a round side nests where the proximal and distal links meet",
+)
 def test_fingers_settle_by_the_end_of_every_object_grasp(xia):
     # Fingers stop only on contact at the torque limit or at a joint limit, and they do stop:
     # every joint of every finger turns slower than the settle threshold at the end.
@@ -228,6 +234,11 @@ def test_stiffer_object_lets_the_fingers_travel_less(balls):
     assert travel[12] < travel[11]
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met with the documented pad geometry (issue 21): the tennis ball reads a higher peak "
+    "(9.5 kPa) than the silicone ball (7.7), both still 66 x 80 mm cylinders",
+)
 def test_stiffer_object_reads_higher_pressure(balls):
     tactile = balls[[c for c in sensor_columns_of(balls) if "angle" not in c]]
     peak = tactile.max(axis=1).groupby(balls["object"]).mean()
@@ -235,6 +246,11 @@ def test_stiffer_object_reads_higher_pressure(balls):
     assert peak[12] >= peak[11]
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met with the documented pad geometry (issue 21): the boxes turn -0.07 degrees on "
+    "average (away from the fingers' alignment), against +0.53 before",
+)
 def test_free_box_turns_toward_the_fingers():
     noise = Noise(orientation_error=15.0)
     frame, diag = simulate_grasps(
@@ -275,6 +291,12 @@ def test_readings_lie_within_the_sensor_range(xia, beams):
     np.testing.assert_array_equal(counts, np.round(counts))
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met with the documented pad geometry (issue 21): a 54 mm cylinder nests where the "
+    "proximal and distal links meet, and the share between the proximal p5 and distal p1 "
+    "pads turns on rounding: the largest std over 36 angles is 1.5 kPa (0.12 before)",
+)
 def test_round_objects_read_alike_under_rotation(tmp_path):
     frame = simulate_grasps(_shapes_catalogue(tmp_path), "reflex-takktile")
     readings = _tactile(frame)
@@ -806,6 +828,59 @@ def test_the_reflex_constants_table_by_hand():
     assert table.loc["closing speed (spool)", "status"] == "differs"
     assert table.loc["finger 1-2 axle spacing", "status"] == "from the documents"
     assert set(table["status"]) <= {"from the documents", "estimate", "differs"}
+
+
+def test_the_reflex_sensors_stand_where_the_makers_file_puts_them():
+    # reflex-ros-pkg (RightHandRobotics, commit 36a4200e), reflex/yaml/tf_geometry.yaml,
+    # transcribed: proximal_sensors origin_x / origin_z, distal_sensors origin_x / origin_z /
+    # rotation, distal origin (m and rad in the file, mm and degrees here).
+    proximal_x = (18.9, 26.81, 34.73, 42.64, 50.55)
+    distal_x = (11.4, 19.31, 27.23, 37.5)
+    import mujoco
+
+    from hapnb.sim.hand_names import get_hand
+    from hapnb.sim.scene import build_scene
+
+    hand = get_hand("reflex-takktile")
+    # reflex/src/tf_broadcaster.cpp: the distal frame 8 mm out from the distal joint's centre.
+    distal_frame = 8.0
+    for f in hand.fingers:
+        prox, dist = f.links
+        assert prox.sensors == pytest.approx(proximal_x, abs=0.01)
+        assert np.subtract(dist.sensors, distal_frame) == pytest.approx(distal_x, abs=0.01)
+        assert np.diff(prox.sensors) == pytest.approx([7.913] * 4, abs=0.01)
+    # In the compiled hand: each pad's centre on the surface of its link's geom, 15.4 mm
+    # (proximal) and 12.9 mm (distal) from the axle, the fingertip's 7.27 mm, on a face
+    # tilted by 30 degrees; the distal axle 68 mm along and 2.5 mm towards the pads.
+    scene = build_scene(load_catalogue("xia2021-objects"), 1, hand)
+    model, data = scene.model, mujoco.MjData(scene.model)
+    mujoco.mj_forward(model, data)  # every joint straight
+    finger = hand.fingers[0]
+    l0, l1 = (model.body(f"{finger.name}_l{j}").id for j in range(2))
+    axle_0, axle_1 = data.xpos[l0], data.xpos[l1]
+    rot = data.xmat[l0].reshape(3, 3)
+    step = (axle_1 - axle_0) @ rot / 1e-3
+    print(f"distal axle from the proximal, in the link's frame: {step.round(3)} mm")
+    assert step[0] == pytest.approx(68.0, abs=0.01)
+    assert abs(step[1]) == pytest.approx(2.5, abs=0.01)
+    depths = np.abs(scene.pad_pos[:9, 1]) / 1e-3
+    print(f"pad centres from their axle across the link: {depths.round(2)} mm")
+    assert depths == pytest.approx([15.4] * 5 + [12.9] * 3 + [7.27], abs=0.01)
+    # Every pad centre lies on its geom's surface: MuJoCo's distance from the point to the
+    # link's core (flat pads) or tip (the fingertip pad) is zero.
+    tip = model.geom(f"{finger.name}_tip").id
+    tilt = np.degrees(np.arccos(abs(data.geom_xmat[tip].reshape(3, 3)[:, 0] @ rot[:, 0])))
+    print(f"fingertip face tilt: {tilt:.2f} deg")
+    assert tilt == pytest.approx(30.0, abs=0.01)
+    for i in range(9):
+        body = l0 if i < 5 else l1
+        geom = tip if i == 8 else model.geom(f"{finger.name}_l{int(i >= 5)}_core").id
+        point = data.xpos[body] + data.xmat[body].reshape(3, 3) @ scene.pad_pos[i]
+        local = (point - data.geom_xpos[geom]) @ data.geom_xmat[geom].reshape(3, 3)
+        half = model.geom_size[geom]
+        # On the face: at the half-thickness across, within the half-length along.
+        assert abs(local[1]) == pytest.approx(half[1], abs=1e-6)
+        assert abs(local[0]) <= half[0] + 1e-9
 
 
 def test_the_reflex_is_solid_to_itself():

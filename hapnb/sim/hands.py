@@ -47,6 +47,19 @@ class Link:
         Joint range, degrees from straight (negative opens outwards).
     tag : str
         ``"proximal"`` or ``"distal"``: names its sensor columns.
+    pad_surface : float or None, default=None
+        Distance from the joint's axis to the pad surface, across the link, mm (the
+        link's rigid core and pad, ``Hand.thickness + Hand.pad_thickness`` thick, end
+        there). None: the axis runs along the core's centre line, and the pad surface
+        stands ``Hand.thickness / 2 + Hand.pad_thickness`` from it.
+    offset : float, default=0.0
+        How far the joint's axis stands on the pad side of the previous link's axis, mm.
+    fingertip : (float, float, float) or None, default=None
+        The last sensor sits on a fingertip face tilted towards the tip: its centre
+        (along the link, mm from the joint; across it, mm from the axis) and the face's
+        tilt, degrees. The link's flat face ends where the tilted face meets it, and the
+        tilted face (the ``_tip`` geom) reaches as far past the sensor as before it.
+        None: a flat face to the end and a round tip.
     """
 
     length: float
@@ -54,6 +67,23 @@ class Link:
     stiffness: float
     range_deg: tuple[float, float]
     tag: str
+    pad_surface: float | None = None
+    offset: float = 0.0
+    fingertip: tuple[float, float, float] | None = None
+
+    def surface(self, hand: Hand) -> float:
+        """Distance from the joint's axis to the pad surface, mm (see ``pad_surface``)."""
+        if self.pad_surface is not None:
+            return self.pad_surface
+        return hand.thickness / 2 + hand.pad_thickness
+
+    def corner(self, hand: Hand) -> float | None:
+        """Where the flat face ends and the fingertip face begins, mm along the link."""
+        if self.fingertip is None:
+            return None
+        along, depth, tilt = self.fingertip
+        run = (self.surface(hand) - depth) / math.sin(math.radians(tilt))
+        return along - run * math.cos(math.radians(tilt))
 
 
 @dataclass(frozen=True)
@@ -238,12 +268,17 @@ def reflex_takktile() -> Hand:
     RightHandRobotics' ``reflex-ros-pkg``): the proximal joints of fingers 1 and 2
     sit side by side, 52 mm apart across the palm (here: vertically, at z = +26
     and -26 mm, since the hand is mounted with its fingers horizontal), and 90 mm
-    across the closing axis from the thumb's (finger 3, at z = 0); the proximal
-    link is 76 mm from joint to flexure. The distal link (48 mm with its rounded
-    tip), the 20 mm finger width and the 12 mm core thickness are of the ReFlex's
-    size, measured from its published drawings only roughly. Each finger: 5 pads
-    on the proximal link, 4 on the distal one; a proximal encoder and a spool
-    encoder (the tendon's length, i.e. the sum of both joint angles).
+    across the closing axis from the thumb's (finger 3, at z = 0). The sensors, the
+    pad surfaces and the distal joint stand where ``reflex/yaml/tf_geometry.yaml``
+    puts them: 5 proximal sensors 18.9-50.6 mm from the proximal axle (7.9 mm
+    apart), their pad surface 15.4 mm from it; the distal joint (the flexure's centre)
+    68 mm along and 2.5 mm towards the pads; 3 distal sensors on a flat face 12.9 mm
+    from the distal axle and the fourth on the fingertip, on a face tilted by 30
+    degrees. Each pad is one sensor pitch (7.9 mm) long. The distal link's length to
+    its tip, the 20 mm finger width and the 12 mm core thickness are of the ReFlex's
+    size, measured from its published drawings only roughly (estimates). Each finger:
+    a proximal encoder and a spool encoder (the tendon's length, i.e. the sum of both
+    joint angles).
 
     The palm and the fingers are solid to each other (``finger_collision`` and
     ``palm_collision``): a grasp of air ends with the fingers on each other or on the palm
@@ -258,8 +293,36 @@ def reflex_takktile() -> Hand:
     ended where the rebound left it, which changed with the approach angle by far more
     than the sensor noise.)
     """
-    prox = Link(76.0, (14.0, 26.0, 38.0, 50.0, 62.0), 0.0, (-30.0, 120.0), "proximal")
-    dist = Link(48.0, (8.0, 18.0, 28.0, 38.0), 0.1, (-10.0, 100.0), "distal")
+    # reflex-ros-pkg reflex/yaml/tf_geometry.yaml: proximal_sensors origin_x and origin_z
+    # (the pad surface), distal origin [0.068, 0, 0.0025] (the distal flexure's centre, 68 mm
+    # along and 2.5 mm on the pad side of the proximal axle), distal_sensors origin_x,
+    # origin_z and rotation (the fingertip sensor 7.27 mm from the distal frame's axis, tilted
+    # 0.5236 rad). The distal frame stands 8 mm out from the flexure's centre along the
+    # distal link (reflex/src/tf_broadcaster.cpp: origin + 0.008 (cos, sin) of the distal
+    # angle), so the distal sensors sit 8 mm further from the joint than origin_x says. The
+    # distal link ends as far past the fingertip sensor as its tilted face begins before it
+    # (an estimate: the documents give no tip).
+    dist_frame = 8.0
+    tip = (dist_frame + 37.5, 7.27, 30.0)
+    prox = Link(
+        68.0,
+        (18.9, 26.81, 34.73, 42.64, 50.55),
+        0.0,
+        (-30.0, 120.0),
+        "proximal",
+        pad_surface=15.4,
+    )
+    face_run = (12.9 - tip[1]) / math.tan(math.radians(tip[2]))  # along the link
+    dist = Link(
+        tip[0] + face_run,
+        tuple(dist_frame + x for x in (11.4, 19.31, 27.23, 37.5)),
+        0.1,
+        (-10.0, 100.0),
+        "distal",
+        pad_surface=12.9,
+        offset=2.5,
+        fingertip=tip,
+    )
     return Hand(
         name="reflex-takktile",
         fingers=(
@@ -270,14 +333,14 @@ def reflex_takktile() -> Hand:
         object_distance=62.0,
         width=20.0,
         thickness=12.0,
-        pad_length=9.0,
+        pad_length=7.913,  # one sensor pitch (tf_geometry.yaml: 0.007913 between sensors)
         pad_thickness=2.0,
         open_angle=25.0,
         torque_limit=0.12,
         servo_gain=3.0,
         damping=0.002,
         close_time=0.75,
-        settle_time=0.5,
+        settle_time=1.5,  # the longest hold: most grasps settle well before (was 0.5 s)
         link_mass=0.03,
         skin_stiffness=1000.0,
         sensor_kind="takktile",

@@ -44,6 +44,11 @@ LOAD_UNIT = 1.0 / 1023.0
 #: The driver's default motor speed, rad/s (reflex_takktile.yaml).
 DEFAULT_MOTOR_SPEED = 3.0
 
+#: The distal link's frame, mm out from the distal joint's centre along the link
+#: (reflex-ros-pkg reflex/src/tf_broadcaster.cpp: origin + 0.008 (cos, sin) of the angle):
+#: tf_geometry.yaml's distal sensor positions are measured from it.
+_DISTAL_FRAME = 8.0
+
 #: The documents' values: quantity -> (unit, value, source). A value of None: the
 #: documents are silent and the model's value is an estimate.
 DOCUMENTED: dict[str, tuple[str, object, str]] = {
@@ -58,14 +63,32 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
         68.0,
         _TF + " (distal origin, the flexure's centre); URDF: 60 mm link + 16 mm flexure",
     ),
-    "proximal sensor positions": ("mm", (18.9, 26.81, 34.73, 42.64, 50.55), _TF),
+    "proximal sensor positions": (
+        "mm",
+        (18.9, 26.81, 34.73, 42.64, 50.55),
+        _TF + " (proximal_sensors origin_x)",
+    ),
     "distal sensor positions": (
         "mm",
         (11.4, 19.31, 27.23, 37.5),
-        _TF + " (the last on the fingertip, tilted 30 degrees)",
+        _TF
+        + " (distal_sensors origin_x, from the distal frame 8 mm out from the joint:"
+        + " reflex/src/tf_broadcaster.cpp; the last on the fingertip, tilted 30 degrees)",
     ),
-    "proximal pad surface from the axle": ("mm", 15.4, _TF),
-    "distal pad surface from the axle": ("mm", 12.9, _TF),
+    "distal joint on the pad side of the proximal axle": ("mm", 2.5, _TF + " (distal origin z)"),
+    "proximal pad surface from the axle": ("mm", 15.4, _TF + " (proximal_sensors origin_z)"),
+    "distal pad surface from the axle": ("mm", 12.9, _TF + " (distal_sensors origin_z)"),
+    "fingertip sensor from the distal axle": (
+        "mm",
+        7.27,
+        _TF + " (distal_sensors origin_z, the last)",
+    ),
+    "fingertip sensor tilt": ("degrees", 30.0, _TF + " (distal_sensors rotation 0.5236 rad)"),
+    "sensor pad length": (
+        "mm",
+        7.913,
+        _TF + " (0.007913 between sensors: the pads tile the face)",
+    ),
     "closing speed (spool)": (
         "rad/s",
         DEFAULT_MOTOR_SPEED,
@@ -92,10 +115,14 @@ def _model_values(hand: Hand) -> dict[str, object]:
         "finger 1-2 axle spacing": abs(f1.base[2] - f2.base[2]),
         "thumb axle across from fingers 1-2": abs(f1.base[1] - f3.base[1]),
         "proximal axle to distal joint": prox.length,
+        "distal joint on the pad side of the proximal axle": dist.offset,
+        "fingertip sensor from the distal axle": dist.fingertip[1] if dist.fingertip else None,
+        "fingertip sensor tilt": dist.fingertip[2] if dist.fingertip else None,
+        "sensor pad length": hand.pad_length,
         "proximal sensor positions": prox.sensors,
-        "distal sensor positions": dist.sensors,
-        "proximal pad surface from the axle": hand.thickness / 2 + hand.pad_thickness,
-        "distal pad surface from the axle": hand.thickness / 2 + hand.pad_thickness,
+        "distal sensor positions": tuple(x - _DISTAL_FRAME for x in dist.sensors),
+        "proximal pad surface from the axle": prox.surface(hand),
+        "distal pad surface from the axle": dist.surface(hand),
         "closing speed (spool)": math.radians(spool) / hand.close_time,
         "force limit (spool)": hand.torque_limit,
         "finger width": hand.width,

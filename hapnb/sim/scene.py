@@ -163,8 +163,8 @@ class Scene:
     pad_body : ndarray of int, shape (n_pads,)
         The link body that carries each pad, in pad order.
     pad_pos, pad_half : ndarray of shape (n_pads, 3)
-        Each pad's centre on its link's inner face and its half-sizes, in the link's
-        frame, m (the pad's footprint, reaching 2 mm either side of the surface). Pads are
+        Each pad's centre on its link's inner face (a fingertip pad: on the tilted fingertip
+        face) and its half-sizes, in the link's frame, m (the pad's footprint, reaching 2 mm either side of the surface). Pads are
         not sites of the model: MuJoCo would compute every site's pose at every step, and
         only the drawings need them.
     mocap_id : int
@@ -294,6 +294,8 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
         tendon.solref_friction = list(GEAR_SOLREF)
         tendon.solimp_friction = list(GEAR_SOLIMP)
         for j, link in enumerate(f.links):
+            if link.offset:  # the joint's axis, on the pad side of the previous one's
+                pos = [pos[0], -f.side * link.offset * _MM, 0]
             body = parent.add_body(name=f"{f.name}_l{j}", pos=pos)
             body.add_joint(
                 name=f"{f.name}_j{j}",
@@ -308,16 +310,43 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
             length = link.length * _MM
             half_t = hand.thickness / 2 * _MM
             pad_t = hand.pad_thickness * _MM
-            # The link: a rigid core with the pad rubber on its inner face, one box.
+            # The link: a rigid core with the pad rubber on its inner face, one box, its inner
+            # face link.surface(hand) from the axis (the pad side is -side along the link's y).
+            half_core = half_t + pad_t / 2
+            if link.pad_surface is None:
+                centre = -f.side * pad_t / 2
+            else:
+                centre = -f.side * (link.pad_surface * _MM - half_core)
+            corner = link.corner(hand)
+            flat = length if corner is None else corner * _MM
             body.add_geom(
                 name=f"{f.name}_l{j}_core",
                 type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[length / 2, half_t + pad_t / 2, half_w],
-                pos=[length / 2, -f.side * pad_t / 2, 0],
+                size=[flat / 2, half_core, half_w],
+                pos=[flat / 2, centre, 0],
                 mass=hand.link_mass,
                 rgba=[0.3, 0.3, 0.35, 1],
             )
-            if j == len(f.links) - 1:  # a rounded tip
+            if j == len(f.links) - 1 and link.fingertip is not None:
+                # The fingertip face: a box tilted by the face's tilt about the joint's axis,
+                # from the flat face's end to the link's end, the fingertip sensor on it.
+                tilt_deg = link.fingertip[2]
+                tilt = math.radians(tilt_deg)
+                c, s = math.cos(tilt), math.sin(tilt)
+                half_len = (length - flat) / c / 2
+                # Middle of the tilted face (link frame: x along, y with the pad on -side).
+                mid_x = flat + half_len * c
+                mid_in = link.surface(hand) * _MM - half_len * s
+                body.add_geom(
+                    name=f"{f.name}_tip",
+                    type=mujoco.mjtGeom.mjGEOM_BOX,
+                    size=[half_len, half_core, half_w],
+                    pos=[mid_x - half_core * s, -f.side * (mid_in - half_core * c), 0],
+                    quat=[math.cos(f.side * tilt / 2), 0, 0, math.sin(f.side * tilt / 2)],
+                    mass=0.001,
+                    rgba=[0.3, 0.3, 0.35, 1],
+                )
+            elif j == len(f.links) - 1:  # a rounded tip
                 body.add_geom(
                     name=f"{f.name}_tip",
                     type=mujoco.mjtGeom.mjGEOM_CYLINDER,
@@ -387,11 +416,15 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         geom_kpa[model.geom(name).id] = kpa
     pad_body, pad_pos, pad_half = [], [], []
     for f in hand.fingers:
-        face = -f.side * (hand.thickness / 2 + hand.pad_thickness) * _MM
         for j, link in enumerate(f.links):
-            for centre in link.sensors:
+            face = -f.side * link.surface(hand) * _MM
+            for i, centre in enumerate(link.sensors):
                 pad_body.append(model.body(f"{f.name}_l{j}").id)
-                pad_pos.append([centre * _MM, face, 0.0])
+                if link.fingertip is not None and i == len(link.sensors) - 1:
+                    # On the tilted fingertip face (drawn untilted).
+                    pad_pos.append([centre * _MM, -f.side * link.fingertip[1] * _MM, 0.0])
+                else:
+                    pad_pos.append([centre * _MM, face, 0.0])
                 pad_half.append([hand.pad_length / 2 * _MM, 0.002, hand.width / 2 * _MM * 1.05])
     body = model.body("object").id
     geom_body = model.geom_bodyid

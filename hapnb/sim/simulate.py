@@ -325,14 +325,28 @@ def settle_grasps(
     contact_geoms: list[np.ndarray] = []
     object_geoms = set(scene.object_geoms.tolist())
     table = {g for g in range(model.ngeom) if model.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE}
-    # Each finger geom: its finger, its body, and its link's pads (first index, centres in m).
-    link_of_geom: dict[int, tuple[int, int, int, np.ndarray]] = {}
+    # Each finger geom: its finger, the frame its pads' centres are measured in (its link's
+    # body, or the geom itself for a tilted fingertip face: ``True``), its first pad's index
+    # and their centres along that frame's x axis, m. On a link with a fingertip face, the
+    # core carries the flat pads and the tilted tip the fingertip pad.
+    link_of_geom: dict[int, tuple[int, int, bool, int, np.ndarray]] = {}
     first = 0
     for k, f in enumerate(hand.fingers):
         for j, link in enumerate(f.links):
             body = model.body(f"{f.name}_l{j}").id
+            tip = model.geom(f"{f.name}_tip").id if j == len(f.links) - 1 else -1
             for g in np.flatnonzero(model.geom_bodyid == body):
-                link_of_geom[int(g)] = (k, body, first, np.asarray(link.sensors) * _MM)
+                centres = np.asarray(link.sensors) * _MM
+                if link.fingertip is None:
+                    link_of_geom[int(g)] = (k, body, False, first, centres)
+                elif g != tip:
+                    link_of_geom[int(g)] = (k, body, False, first, centres[:-1])
+                else:
+                    point = np.array([centres[-1], -f.side * link.fingertip[1] * _MM, 0.0])
+                    rot = np.zeros(9)
+                    mujoco.mju_quat2Mat(rot, model.geom_quat[g])
+                    along = (point - model.geom_pos[g]) @ rot.reshape(3, 3)[:, 0]
+                    link_of_geom[int(g)] = (k, int(g), True, first + len(centres) - 1, np.array([along]))
             first += len(link.sensors)
     finger_geoms = [
         [g for g, (k2, *_rest) in link_of_geom.items() if k2 == k] for k in range(len(hand.fingers))
@@ -415,8 +429,11 @@ def settle_grasps(
         for finger_geom, obj_geom, normal, pos in found:
             if finger_geom not in link_of_geom:
                 continue
-            _, body, start, centres = link_of_geom[finger_geom]
-            along = (pos - data.xpos[body]) @ data.xmat[body].reshape(3, 3)[:, 0]
+            _, frame, on_geom, start, centres = link_of_geom[finger_geom]
+            if on_geom:
+                along = (pos - data.geom_xpos[frame]) @ data.geom_xmat[frame].reshape(3, 3)[:, 0]
+            else:
+                along = (pos - data.xpos[frame]) @ data.xmat[frame].reshape(3, 3)[:, 0]
             # The load is spread along the link twice over: by the contact patch itself,
             # of Hertz half-width b for a round side pressed against the flat pad (a
             # semi-ellipse, variance b^2 / 4), and by the pad rubber (a Gaussian of
