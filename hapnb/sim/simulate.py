@@ -346,7 +346,13 @@ def settle_grasps(
                     rot = np.zeros(9)
                     mujoco.mju_quat2Mat(rot, model.geom_quat[g])
                     along = (point - model.geom_pos[g]) @ rot.reshape(3, 3)[:, 0]
-                    link_of_geom[int(g)] = (k, int(g), True, first + len(centres) - 1, np.array([along]))
+                    link_of_geom[int(g)] = (
+                        k,
+                        int(g),
+                        True,
+                        first + len(centres) - 1,
+                        np.array([along]),
+                    )
             first += len(link.sensors)
     finger_geoms = [
         [g for g, (k2, *_rest) in link_of_geom.items() if k2 == k] for k in range(len(hand.fingers))
