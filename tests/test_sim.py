@@ -236,8 +236,8 @@ def test_stiffer_object_lets_the_fingers_travel_less(balls):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="not met with the documented pad geometry (issue 21): the tennis ball reads a higher peak "
-    "(9.5 kPa) than the silicone ball (7.7), both still 66 x 80 mm cylinders",
+    reason="not met with the documented pad geometry (issue 21): the tennis ball, a 66 mm sphere, "
+    "reads a higher mean peak (12.4 kPa) than the silicone ball of its shape (11.95)",
 )
 def test_stiffer_object_reads_higher_pressure(balls):
     tactile = balls[[c for c in sensor_columns_of(balls) if "angle" not in c]]
@@ -881,6 +881,51 @@ def test_the_reflex_sensors_stand_where_the_makers_file_puts_them():
         # On the face: at the half-thickness across, within the half-length along.
         assert abs(local[1]) == pytest.approx(half[1], abs=1e-6)
         assert abs(local[0]) <= half[0] + 1e-9
+
+
+def test_the_balls_are_spheres_of_their_diameter():
+    # The tennis ball (11) and the silicone ball (12) are one sphere each, 66 mm across
+    # (the catalogue's sphere_mm), resting on the table; 6.54-6.86 cm is the ITF's range.
+    import mujoco
+
+    from hapnb.sim.hand_names import get_hand
+    from hapnb.sim.scene import build_scene
+
+    cat = load_catalogue("xia2021-objects")
+    for ball in (11, 12):
+        scene = build_scene(cat, ball, get_hand("reflex-takktile"))
+        model = scene.model
+        types = model.geom_type[scene.object_geoms]
+        diameters = 2 * model.geom_size[scene.object_geoms, 0] / 1e-3
+        print(f"object {ball}: geom types {types.tolist()}, diameters {diameters.round(2)} mm")
+        assert list(types) == [mujoco.mjtGeom.mjGEOM_SPHERE]
+        assert diameters[0] == pytest.approx(66.0, abs=1e-9)
+        assert 65.4 <= diameters[0] <= 68.6
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        assert data.geom_xpos[scene.object_geoms[0], 2] / 1e-3 == pytest.approx(33.0, abs=1e-9)
+
+
+def test_a_sphere_needs_a_table(tmp_path):
+    text = """
+name = "fixed-ball"
+[scene]
+mount = "fixed"
+[poses]
+heights_mm = [0.0]
+angles_deg = [0.0]
+[materials]
+m = { stiffness_kpa = 1.0, friction = 0.5, density = 1.0 }
+[[objects]]
+id = 1
+material = "m"
+sphere_mm = 30.0
+sections = [{ shape = "circle", r = 15 }]
+"""
+    path = tmp_path / "fixed_ball.toml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match="object 1: sphere_mm needs a free object"):
+        load_catalogue(path)
 
 
 def test_the_reflex_is_solid_to_itself():

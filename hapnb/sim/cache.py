@@ -83,7 +83,12 @@ def _describe(catalogue: Catalogue) -> list[Any]:
         catalogue.mount,
         [asdict(p) for p in catalogue.poses],
         [
-            [str(o.id), [s.spec for s in o.sections], [asdict(m) for m in o.materials]]
+            [
+                str(o.id),
+                [s.spec for s in o.sections],
+                [asdict(m) for m in o.materials],
+                o.sphere_mm,
+            ]
             for o in catalogue.objects
         ],
     ]

@@ -73,7 +73,13 @@ class Material:
 
 @dataclass(frozen=True)
 class CatalogueObject:
-    """One object: a section, its convex pieces and a material at each height."""
+    """One object: a section, its convex pieces and a material at each height.
+
+    ``sphere_mm``: a ball's diameter, mm. The scene then builds the object as one sphere
+    of that diameter resting on the table, of the first height's material, instead of
+    extruding its sections (which stay its cross-sections, for the planar views). None:
+    the sections extruded over their height bands.
+    """
 
     id: Any
     name: str
@@ -82,6 +88,7 @@ class CatalogueObject:
     pieces: tuple[tuple[Piece, ...], ...]
     materials: tuple[Material, ...]
     aoa_collected: Any = None
+    sphere_mm: float | None = None
 
     @property
     def stiffness(self) -> tuple[float, ...]:
@@ -374,6 +381,14 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
             raise ValueError(
                 f"{obj_where} uses unknown material(s) {unknown}; declared: {sorted(materials)}"
             )
+        sphere = entry.get("sphere_mm")
+        if sphere is not None:
+            sphere = _number(sphere, f"{obj_where}: sphere_mm", positive=True)
+            if mount != "table":
+                raise ValueError(
+                    f"{obj_where}: sphere_mm needs a free object on the table; "
+                    f"the catalogue's mount is {mount!r}"
+                )
         specs = [_resolve(n, shapes) for n in names]
         pieces = []
         for h, spec in enumerate(specs):
@@ -400,6 +415,7 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
                 pieces=tuple(pieces),
                 materials=tuple(materials[m] for m in mats),
                 aoa_collected=entry.get("aoa_collected"),
+                sphere_mm=sphere,
             )
         )
     ids = [o.id for o in objects]

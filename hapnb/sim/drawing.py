@@ -62,6 +62,17 @@ def _geom_points(model: mujoco.MjModel, data: mujoco.MjData, g: int) -> np.ndarr
                 np.column_stack([ring, np.full(32, size[1])]),
             ]
         )
+    elif t == mujoco.mjtGeom.mjGEOM_SPHERE:
+        a = np.linspace(0, 2 * np.pi, 32, endpoint=False)
+        b = np.linspace(-np.pi / 2, np.pi / 2, 9)
+        aa, bb = np.meshgrid(a, b)
+        local = size[0] * np.column_stack(
+            [
+                (np.cos(bb) * np.cos(aa)).ravel(),
+                (np.cos(bb) * np.sin(aa)).ravel(),
+                np.sin(bb).ravel(),
+            ]
+        )
     elif t == mujoco.mjtGeom.mjGEOM_MESH:
         m = model.geom_dataid[g]
         start, count = model.mesh_vertadr[m], model.mesh_vertnum[m]

@@ -14,7 +14,8 @@ points in direction theta of the section's frame (for a free object this is
 the same as turning the object by theta, and it leaves the table alone).
 
 Pieces (:mod:`hapnb.sim.convex`) become geoms: a circle is a cylinder, a
-convex polygon a mesh prism; each is extruded over its height band. Convex
+convex polygon a mesh prism; each is extruded over its height band. A ball (a
+catalogue object with ``sphere_mm``) is one sphere resting on the table. Convex
 collisions return several contact points where two surfaces meet along a line
 or a face (MuJoCo's multi-CCD), not one point at an arbitrary end of it.
 
@@ -219,6 +220,24 @@ def _add_object(
         body.add_freejoint(name="object_free")
     n = 0
     shape: dict[str, tuple[float, float]] = {}  # geom name -> (side radius mm, contact kPa)
+    if obj.sphere_mm is not None:  # a ball: one sphere resting on the table
+        mat = obj.materials[0]
+        radius = obj.sphere_mm / 2
+        body.add_geom(
+            name="object_g0",
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            size=[radius * _MM, 0, 0],
+            pos=[0, 0, radius * _MM],
+            density=mat.density,
+            friction=[mat.friction, 0.005, 0.0001],
+            solref=list(contact_solref(mat.stiffness, hand.skin_stiffness)),
+            solimp=list(SOLIMP),
+            priority=1,
+            contype=_OBJECT_BITS[0],
+            conaffinity=_OBJECT_BITS[1],
+            rgba=[0.55, 0.6, 0.7, 1.0],
+        )
+        return {"object_g0": (radius, series_stiffness(mat.stiffness, hand.skin_stiffness))}
     for k, pieces in enumerate(obj.pieces):
         z0, z1 = band_of(catalogue, k)
         mat = obj.materials[k]
@@ -491,6 +510,7 @@ def build_scene(catalogue: Catalogue, object_id: object, hand: Hand) -> Scene:
         tuple(sorted({p.height for p in catalogue.poses})),
         tuple(s.spec for s in obj.sections),
         obj.materials,
+        obj.sphere_mm,
         hand,
     )
     with _SCENES_LOCK:
