@@ -183,6 +183,13 @@ class Hand:
         pairs: MuJoCo never collides a body with its parent). With ``finger_collision``
         the hand is solid to itself: a grasp of air ends with the fingers on the palm or
         on each other, or at a joint limit, never through them.
+    contact : {"timeconst", "material"}, default="timeconst"
+        How a link's contact with the object is made soft. ``"timeconst"``: the object's
+        geoms carry a time constant set by its stiffness (:func:`hapnb.sim.scene.contact_solref`),
+        so that the force per mm of indentation grows with the bodies' masses. ``"material"``:
+        every link-object pair is an explicit MuJoCo pair whose direct ``solref`` (negative:
+        -stiffness, -damping) gives a force per mm of indentation set by the two materials
+        alone (:func:`hapnb.sim.scene.material_contact`).
     sag_deg : float, default=0.0
         Droop of the whole hand (palm and fingers) under gravity, degrees: the hand is
         pitched about its closing axis so that its fingertips point down. The pitch is part of
@@ -214,11 +221,14 @@ class Hand:
     stroke_deg: float | None = None
     finger_collision: bool = False
     palm_collision: bool = False
+    contact: str = "timeconst"
     sag_deg: float = 0.0
 
     def __post_init__(self) -> None:
         if self.drive not in ("torque", "stroke"):
             raise ValueError(f"drive must be 'torque' or 'stroke'; got {self.drive!r}")
+        if self.contact not in ("timeconst", "material"):
+            raise ValueError(f"contact must be 'timeconst' or 'material'; got {self.contact!r}")
         if self.stroke_deg is not None and self.drive != "stroke":
             raise ValueError("stroke_deg is set only for a hand with drive='stroke'")
 
@@ -279,6 +289,10 @@ def reflex_takktile() -> Hand:
     size, measured from its published drawings only roughly (estimates). Each finger:
     a proximal encoder and a spool encoder (the tendon's length, i.e. the sum of both
     joint angles).
+
+    Its links' contacts with the object take their force per mm from the two materials
+    (``contact="material"``: the object's stiffness in series with the pad rubber's, over
+    the 20 mm pad, 20 N/mm on a rigid object), not from a time constant.
 
     The palm and the fingers are solid to each other (``finger_collision`` and
     ``palm_collision``): a grasp of air ends with the fingers on each other or on the palm
@@ -348,4 +362,5 @@ def reflex_takktile() -> Hand:
         spread=3.0,
         finger_collision=True,
         palm_collision=True,
+        contact="material",
     )

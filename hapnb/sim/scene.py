@@ -30,6 +30,13 @@ stable constraint) and belongs to the skin on a rigid body. The object's geoms
 get a higher ``priority`` than the fingers', so their ``solref``, ``solimp``
 and friction govern every contact they are part of. The report sets the
 measured force over indentation of each material beside its stiffness.
+
+That time constant makes the force per mm grow with the bodies' masses (MuJoCo's
+time-constant solref is mass-normalised). A hand with ``contact="material"`` (the
+ReFlex) has every link-object pair explicit instead, with a direct solref (-k, -b)
+chosen from the pair's ``diagApprox`` so that its force per mm is the two materials'
+(:func:`contact_stiffness`, :func:`material_contact`) whatever the masses; the beam
+gripper keeps the time constants.
 """
 
 from __future__ import annotations
@@ -54,7 +61,9 @@ __all__ = [
     "band_of",
     "build_scene",
     "contact_solref",
+    "contact_stiffness",
     "grasp_height",
+    "material_contact",
     "series_stiffness",
 ]
 
@@ -68,6 +77,10 @@ E_RIGID = 1000.0
 T_SOFT = 0.05
 #: solimp of every contact: impedance 0.95 -> 0.99 over 0.5 mm.
 SOLIMP = (0.95, 0.99, 0.0005, 0.5, 2.0)
+
+#: Impedance of a material contact (``Hand.contact == "material"``): 0.99 at any depth, so
+#: that its force per mm does not change with the depth (``SOLIMP`` ramps from 0.95).
+MATERIAL_SOLIMP = (0.99, 0.99, 0.0005, 0.5, 2.0)
 
 #: Friction-constraint settings of the drive's gear friction (the tendon's ``frictionloss``).
 #:
@@ -117,6 +130,55 @@ def contact_solref(stiffness_kpa: float, skin_kpa: float) -> tuple[float, float]
     t = T_RIGID * math.sqrt(E_RIGID / series) if series < E_RIGID else T_RIGID
     t = min(max(t, T_RIGID), T_SOFT)
     return (t, 1.0)
+
+
+def contact_stiffness(stiffness_kpa: float, skin_kpa: float, width_mm: float) -> float:
+    """Force per indentation of a pad pressed into a material, N/m.
+
+    The material's stiffness in series with the pad rubber's (kPa), times the pad's
+    width: a strip pressed across the pad, whose force per unit length and unit depth is
+    of the order of the pair's modulus (plane strain). An estimate, set once.
+
+    Examples
+    --------
+    >>> round(contact_stiffness(math.inf, 1000.0, 20.0))  # 1 MPa x 20 mm
+    20000
+    """
+    return series_stiffness(stiffness_kpa, skin_kpa) * 1e3 * width_mm * _MM
+
+
+def material_contact(stiffness: float, inverse_weight: float) -> tuple[float, float]:
+    """Direct ``solref`` (-k, -b) of a pair with a given force per indentation.
+
+    MuJoCo's soft contact at rest: force = K d r / R, with ``K = k / d^2`` for a direct
+    solref, ``R = (1 - d) / d A`` and d the impedance (:data:`MATERIAL_SOLIMP`), A the
+    pair's ``diagApprox`` (the bodies' ``body_invweight0`` summed): force / r = k / ((1 - d)
+    A). So ``k = stiffness (1 - d) A`` gives the same force per mm whatever the bodies'
+    masses. The reference spring is critically damped (``b = 2 sqrt(k)``) and no stiffer
+    than the rigid time constant's (``k <= 1 / T_RIGID^2``, MuJoCo's stability bound of a
+    time constant of two steps): a pair that would be stiffer is clipped there.
+
+    Parameters
+    ----------
+    stiffness : float
+        Force per indentation, N/m (:func:`contact_stiffness`).
+    inverse_weight : float
+        The pair's A, 1/kg.
+
+    Returns
+    -------
+    (float, float)
+        The solref, both negative.
+
+    Examples
+    --------
+    >>> k, b = material_contact(1000.0, 50.0)
+    >>> round(-k, 6), round(-b, 6)  # 1000 x 0.01 x 50 = 500; 2 sqrt(500)
+    (500.0, 44.72136)
+    """
+    d = MATERIAL_SOLIMP[0]
+    k = min(stiffness * (1.0 - d) * inverse_weight, 1.0 / (T_RIGID * T_RIGID))
+    return (-k, -2.0 * math.sqrt(k))
 
 
 def grasp_height(catalogue: Catalogue, height_index: int, hand: Hand) -> float:
@@ -396,6 +458,37 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
                 pair.solimp = list(SOLIMP)
 
 
+def _material_pairs(
+    spec: mujoco.MjSpec,
+    model: mujoco.MjModel,
+    hand: Hand,
+    shape: dict[str, tuple[float, float]],
+) -> mujoco.MjModel:
+    """Every link-object pair made explicit, its solref from the two materials; recompiled.
+
+    The links' automatic contacts with the object are excluded (MuJoCo's ``<exclude>``
+    leaves explicit pairs alone). Each pair's A is the two bodies' ``body_invweight0``
+    (translational) summed, read from the first compile; its friction is the object's.
+    """
+    iw = model.body_invweight0[:, 0]
+    obj = model.body("object").id
+    for f in hand.fingers:
+        for j in range(len(f.links)):
+            body = model.body(f"{f.name}_l{j}").id
+            spec.add_exclude(bodyname1=f"{f.name}_l{j}", bodyname2="object")
+            for g in np.flatnonzero(model.geom_bodyid == body):
+                for name, (_, kpa) in shape.items():
+                    og = model.geom(name).id
+                    stiffness = contact_stiffness(kpa, math.inf, hand.width)
+                    pair = spec.add_pair(geomname1=model.geom(int(g)).name, geomname2=name)
+                    pair.condim = 3
+                    pair.solref = list(material_contact(stiffness, float(iw[body] + iw[obj])))
+                    pair.solimp = list(MATERIAL_SOLIMP)
+                    mu = float(model.geom_friction[og, 0])
+                    pair.friction = [mu, mu, 0.005, 0.0001, 0.0001]
+    return spec.compile()
+
+
 _SCENES: dict[tuple, Scene] = {}
 _SCENES_LOCK = threading.Lock()  # the simulator's threads share the cache
 
@@ -428,6 +521,8 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     shape = _add_object(spec, catalogue, obj, hand)
     _add_hand(spec, hand)
     model = spec.compile()
+    if hand.contact == "material":
+        model = _material_pairs(spec, model, hand, shape)
     geom_radius = np.full(model.ngeom, math.inf)
     geom_kpa = np.full(model.ngeom, math.inf)
     for name, (radius, kpa) in shape.items():
