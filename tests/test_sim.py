@@ -241,6 +241,66 @@ def test_stiffer_object_reads_higher_pressure(balls):
     assert peak[12] >= peak[11]
 
 
+#: Pads pressed per touching grasp of the ReFlex before it was built from its documents
+#: (issue 21; measured on the noise-free dataset): 5.78 of 27 in all (4.65 over every
+#: grasp), 0.38 on the distal links.
+_PRESSED_BEFORE, _DISTAL_BEFORE = 5.78, 0.38
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 21): a touching grasp presses 6.6 of 27 pads but only 0.58 distal "
+    "pads (before: 5.78 and 0.38); the distal links of fingers stopped on a round side seldom "
+    "reach it",
+)
+def test_touching_grasps_press_pads_on_both_links(xia):
+    # An under-actuated finger wraps: once its proximal link stops on the object, the
+    # distal link closes on it too. A touching grasp of the noise-free dataset presses at
+    # least one pad per finger (3), and at least one distal pad.
+    from hapnb.sim.checks import physics_checks
+
+    out = physics_checks(*xia, "xia2021-objects")
+    print(
+        f"{out['touching_grasps']} touching grasps: {out['pressed_touching']:.2f} of "
+        f"{out['n_tactile']} pads pressed, {out['distal_pressed_touching']:.2f} distal "
+        f"(before: {_PRESSED_BEFORE} and {_DISTAL_BEFORE})"
+    )
+    assert out["pressed_touching"] >= 3.0
+    assert out["distal_pressed_touching"] >= 1.0
+
+
+def _box_turns(offset_deg: float) -> np.ndarray:
+    from hapnb.sim.hand_names import get_hand
+    from hapnb.sim.simulate import settle_grasps
+
+    cat, hand = load_catalogue("xia2021-objects"), get_hand("reflex-takktile")
+    turns = []
+    for obj in (5, 6, 13, 14):  # the flat-sided boxes (spray bottle, cuboid can, Oral-B)
+        poses = [cat.pose(p) for p in (1, 2, 3, 4)]
+        angles = np.array([p.angle for p in poses]) + offset_deg
+        heights = np.array([p.height_index for p in poses])
+        out = settle_grasps(cat, hand, obj, heights, angles, np.zeros((len(poses), 2)))
+        # The hand turns by -(angle + offset); the box turning by -offset squares it up.
+        turns.append(-np.sign(offset_deg) * out.object_yaw_deg)
+    return np.concatenate(turns)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="not met (issue 21): boxes grasped 15 degrees off their faces turn 2.1 degrees "
+    "towards the fingers on average (14 % of the offset; 2.7 degrees, 18 %, before)",
+)
+def test_boxes_off_by_15_degrees_square_up_towards_the_fingers():
+    # A box grasped 15 degrees off its faces (either way) is turned by the closing fingers
+    # towards their alignment: on average by at least half the offset.
+    turns = np.concatenate([_box_turns(15.0), _box_turns(-15.0)])
+    print(
+        f"boxes at +-15 degrees: mean turn towards the fingers {turns.mean():.2f} degrees "
+        f"({turns.mean() / 15.0:.0%} of the offset; range {turns.min():.1f} to {turns.max():.1f})"
+    )
+    assert turns.mean() >= 7.5
+
+
 def test_free_box_turns_toward_the_fingers():
     noise = Noise(orientation_error=15.0)
     frame, diag = simulate_grasps(
@@ -529,6 +589,15 @@ def test_physics_checks_count_the_pressed_sensors(beams_diag):
     out = physics_checks(two, diag.iloc[:2], "beams-table1")
     assert out["n_tactile"] == 18
     assert out["mean_pressed"] == 2.0
+    # Touching grasps only, and their distal pads (the last FSR is on a distal link), by hand.
+    two_diag = diag.iloc[:2].copy()
+    touch = [c for c in diag.columns if c.endswith("_touch")]
+    two_diag[touch] = False
+    two_diag.loc[two_diag.index[1], touch[0]] = True
+    out = physics_checks(two, two_diag, "beams-table1")
+    assert (out["touching_grasps"], out["pressed_touching"]) == (1, 1.0)
+    assert "_distal_" in tactile[-1]
+    assert out["distal_pressed_touching"] == 1.0
     whole = physics_checks(frame, diag, "beams-table1")
     print(f"beams: {whole['mean_pressed']:.2f} of {whole['n_tactile']} FSRs pressed on average")
     assert 0 < whole["mean_pressed"] <= 18

@@ -43,7 +43,11 @@ def physics_checks(
         ``standoff_share`` (grasps where the open hand had to stand back to clear
         the object); ``stops`` (finger stops by kind) and ``stall_share``;
         ``mean_pressed`` of ``n_tactile`` (tactile sensors reading above zero in a
-        grasp, on average: how much of the hand the object covers).
+        grasp, on average: how much of the hand the object covers);
+        ``touching_grasps``, ``pressed_touching`` and ``distal_pressed_touching``: over the
+        grasps in which a finger touches the object or the table (the diagnostics'
+        ``*_touch`` columns), the sensors reading above zero, all of them and those on
+        distal links (columns with ``_distal_``) only.
     """
     cat = load_catalogue(catalogue)
     mats = _material_of_rows(frame, cat)
@@ -55,7 +59,11 @@ def physics_checks(
     )
     counts = stops.value_counts()
     tactile = [c for c in sensor_columns_of(frame) if not c.endswith("_angle")]
-    pressed = (frame[tactile].to_numpy(dtype=float) > 0).sum(axis=1)
+    on = frame[tactile].to_numpy(dtype=float) > 0
+    pressed = on.sum(axis=1)
+    distal = on[:, ["_distal_" in c for c in tactile]].sum(axis=1)
+    touch_cols = [c for c in diagnostics.columns if c.endswith("_touch")]
+    touching = diagnostics[touch_cols].to_numpy(dtype=bool).any(axis=1)
     return {
         "n_grasps": len(frame),
         "deepest_rigid_mm": float(pen[rigid].max()) if rigid.any() else 0.0,
@@ -67,6 +75,9 @@ def physics_checks(
         "stall_share": float(counts.get("stall", 0) / len(stops)),
         "mean_pressed": float(pressed.mean()),
         "n_tactile": len(tactile),
+        "touching_grasps": int(touching.sum()),
+        "pressed_touching": float(pressed[touching].mean()) if touching.any() else 0.0,
+        "distal_pressed_touching": float(distal[touching].mean()) if touching.any() else 0.0,
     }
 
 
