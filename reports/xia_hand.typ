@@ -6,6 +6,7 @@
 #let st1 = json("results/sim_table1_summary.json")
 #let hand = csv("results/xia_hand_constants.csv", row-type: dictionary)
 #let before = toml("xia_hand_before.toml").xia2021
+#let solid = toml("xia_hand_before.toml").xia2021_solid
 #let px = toml("../data/external/paper_values.toml").xia2021
 #let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
 #let r2(x) = str(calc.round(x, digits: 2))
@@ -27,19 +28,22 @@ classified and identified by Algorithms 3 and 4. Every run starts at Pose #s2.st
 (section 4.2.2: "the first grasp is carried out at Pose 1"); Algorithm 1's own first pose on the simulated Table 1
 is Pose #s2.ig_start.pose, and Scenario 2 started there is reported beside it.
 
-#table(columns: 5, align: (left, right, right, right, left),
-  table.header([prediction], [paper], [before], [now], []),
-  [K chosen by the elbow], [#px.n_clusters], [#before.elbow_k], [#st1.elbow_k], [],
-  [K used (raised to unique descriptions)], [#px.n_clusters], [#before.k_used], [#st1.k_used], [],
-  [(object, pose) cells whose repeats split], [0 (assumed)], [#before.split_poses], [#st1.split_poses], [],
-  [first pose of every run], [#px.scenario2.first_pose], [#before.start_pose (IG's)], [#s2.start_pose], [IG's own: #s2.ig_start.pose],
-  [Scenario 1, fresh grasps: first attempts correct], [100%], [#pct(before.scenario1_correct)], [#pct(s2.scenario1.correct)], [],
-  [Scenario 1, fresh grasps: grasps to a correct answer], [#px.scenario2.mean_grasps_without], [#r2(before.scenario1_mean_grasps)], [#r2(s2.scenario1.mean_grasps)], [gave up: #before.scenario1_gave_up → #s2.scenario1.gave_up_trials],
-  [Scenario 1 on the descriptions themselves: grasps], [#px.scenario2.mean_grasps_without], [#r2(before.scenario1_on_descriptions)], [#r2(s2.mean_grasps_without)], [100% by construction],
-  [Scenario 2 (±#(px.scenario2.orientation_error_deg)°): grasps], [#px.scenario2.mean_grasps], [#r2(before.scenario2_mean_grasps)], [#r2(s2.mean_grasps)], [from IG's first pose: #r2(s2.ig_start.mean_grasps)],
-  [Scenario 2: first attempts correct], [not stated], [#pct(before.scenario2_correct)], [#pct(s2.overall_correct)], [from IG's first pose: #pct(s2.ig_start.overall_correct)],
-  [Scenario 2: trials given up (of #(23 * s2.trials))], [none stated], [#before.scenario2_gave_up], [#s2.gave_up_trials], [from IG's first pose: #s2.ig_start.gave_up_trials],
+#table(columns: 6, align: (left, right, right, right, right, left),
+  table.header([prediction], [paper], [before], [solid hand], [now], []),
+  [K chosen by the elbow], [#px.n_clusters], [#before.elbow_k], [#solid.elbow_k], [#st1.elbow_k], [],
+  [K used (raised to unique descriptions)], [#px.n_clusters], [#before.k_used], [#solid.k_used], [#st1.k_used], [],
+  [(object, pose) cells whose repeats split], [0 (assumed)], [#before.split_poses], [#solid.split_poses], [#st1.split_poses], [],
+  [first pose of every run], [#px.scenario2.first_pose], [#before.start_pose (IG's)], [#solid.start_pose], [#s2.start_pose], [IG's own: #s2.ig_start.pose],
+  [Scenario 1, fresh grasps: first attempts correct], [100%], [#pct(before.scenario1_correct)], [#pct(solid.scenario1_correct)], [#pct(s2.scenario1.correct)], [],
+  [Scenario 1, fresh grasps: grasps to a correct answer], [#px.scenario2.mean_grasps_without], [#r2(before.scenario1_mean_grasps)], [#r2(solid.scenario1_mean_grasps)], [#r2(s2.scenario1.mean_grasps)], [gave up: #before.scenario1_gave_up, #solid.scenario1_gave_up, #s2.scenario1.gave_up_trials],
+  [Scenario 1 on the descriptions themselves: grasps], [#px.scenario2.mean_grasps_without], [#r2(before.scenario1_on_descriptions)], [#r2(solid.scenario1_on_descriptions)], [#r2(s2.mean_grasps_without)], [100% by construction],
+  [Scenario 2 (±#(px.scenario2.orientation_error_deg)°): grasps], [#px.scenario2.mean_grasps], [#r2(before.scenario2_mean_grasps)], [#r2(solid.scenario2_mean_grasps)], [#r2(s2.mean_grasps)], [from IG's first pose: #r2(s2.ig_start.mean_grasps)],
+  [Scenario 2: first attempts correct], [not stated], [#pct(before.scenario2_correct)], [#pct(solid.scenario2_correct)], [#pct(s2.overall_correct)], [from IG's first pose: #pct(s2.ig_start.overall_correct)],
+  [Scenario 2: trials given up (of #(23 * s2.trials))], [none stated], [#before.scenario2_gave_up], [#solid.scenario2_gave_up], [#s2.gave_up_trials], [from IG's first pose: #s2.ig_start.gave_up_trials],
 )
+"Before": the kneedle elbow, Scenario 1 scored on the descriptions, every run from IG's first pose. "Solid hand": the
+procedures as the paper ran them and the palm and fingers solid, before the hand's sensors, pads and contacts were
+built from its documents. "Now": those too (below).
 
 #let ratio = s2.mean_grasps / px.scenario2.mean_grasps
 Scenario 2 lands at #r2(ratio) times the paper's #px.scenario2.mean_grasps grasps, #if ratio <= 1.5 [within] else [outside] the
@@ -47,16 +51,33 @@ goal of 1.5 times. The means over trials that gave up are lower bounds. Fresh gr
 described cluster in #pct(s2.scenario1.bank_agreement) of cases, grasps at ±#(px.scenario2.orientation_error_deg)° in
 #pct(s2.bank_agreement): the simulated hand's readings vary between grasps of one (object, pose) far more than the
 paper's clusters allow, and the simulated hand is not yet the hand of the documents (below). Nothing was tuned toward
-the paper's numbers.
+the paper's numbers. With the sensors, the pads and the contacts built from the documents, fresh grasps at the known
+poses land in their described cluster in #pct(s2.scenario1.bank_agreement) of cases against
+#pct(solid.scenario1_bank_agreement) with the solid hand, and #s2.gave_up_trials Scenario 2 trials give up against
+#solid.scenario2_gave_up. What makes the grasps vary (objects pushed across the table while the fingers close, contacts that sit
+where the proximal and distal links meet) is not resolved here.
 
 *The hand beside its documents.* Each constant of the simulated ReFlex (`hapnb.sim.hands.reflex_takktile`) beside
 the value of the maker's documents (`RightHandRobotics/reflex-ros-pkg`: the URDF, `tf_geometry.yaml`,
 `reflex_takktile.yaml`) or the servo's datasheet (Dynamixel MX-28), from `hapnb.sim.reflex.reflex_constants`.
-Where the model differs from the documents it is a *deviation*: the documented closing speed and the sensor
-positions are not built yet, and the force limit the driver implies is not adopted, because with today's contact
-model (a time constant, not a material stiffness) it presses the pads more than 1 mm into rigid objects. The palm
-and the fingers are now solid to each other (`Hand.palm_collision`, `Hand.finger_collision`): a grasp of air ends
-with the fingers on each other or on the palm, where before its proximal links closed to their limit inside the palm.
+Where the model differs from the documents it is a *deviation*. Built from the documents now: the sensor positions
+and their pitch, the pad surfaces' distance from the axles, the distal joint's place and the fingertip sensor on its
+tilted face (`tf_geometry.yaml`; the distal frame stands out from the flexure's centre as `reflex/src/tf_broadcaster.cpp`
+places it), each pad one sensor pitch long. Not built: the documented closing speed (the driver's default motor speed)
+and the force limit the driver's overload threshold implies; both are deviations, their documented values beside the
+model's in the table. The palm and the fingers are solid to each other (`Hand.palm_collision`,
+`Hand.finger_collision`): a grasp of air ends with the fingers on each other or on the palm.
+
+The two balls are spheres of the catalogue's diameter (the rules of tennis give the ball's range), no longer
+cylinders; every other object stays a stack of extruded cross-sections, round ones as cylinders, so a bottle's
+shoulder is a step, not a slope. The paper's object list gives no dimensions: every size in the catalogue is an
+estimate. Each contact of a link with the object now takes its force per millimetre from the two materials: the
+object's stiffness in series with the pad rubber's, over the pad's width (an estimate), set as MuJoCo's direct
+`solref` of an explicit pair from the pair's `diagApprox`, so that one object made heavier presses no harder per
+millimetre (`tests/test_sim.py` prints the figures; with the time constants of before, the force per millimetre grew
+with the object's mass). Not met, and marked as such in the tests: while the fingers close, the links still sink
+more than 1 mm into rigid objects (the impact of a link at the closing speed, within a time step); a touching grasp presses
+fewer than one distal pad on average; boxes grasped off their faces turn little towards the fingers.
 
 #text(size: 8pt)[#table(columns: 5, align: (left, left, left, left, left),
   table.header([quantity (unit)], [model], [documents], [status], [source]),
