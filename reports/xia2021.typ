@@ -148,7 +148,7 @@ dataset from readings, the ±#(px.scenario2.orientation_error_deg)° scenario) t
 MuJoCo #sim.mujoco_version. Each object is a stack of cross-sections, one per 80 mm height band, declared
 in `hapnb/sim/catalogues/xia2021_objects.toml` from the paper's section 3.1.1 and built into MuJoCo geoms
 in code (`MjSpec`: cylinders, and convex mesh prisms for polygons, non-convex sections split into
-convex pieces); it stands free on a table under gravity, with a mass and a friction of its material, so
+convex pieces; the two balls are spheres); it stands free on a table under gravity, with a mass and a friction of its material, so
 the closing fingers can push and turn it. The ReFlex-like hand is mounted with its fingers horizontal
 (placement from the ReFlex's URDF: fingers 1 and 2 side by side, here 26 mm above and below the thumb).
 Each finger is a proximal link on a tendon servo, position-controlled along a closing ramp with its force
@@ -177,11 +177,14 @@ Over the noise-free dataset (#chk.n_grasps grasps: every object at every pose):
   [finger stops at a joint limit (closing on air)], [#chk.stops.joint_limit],
   [finger stops against the palm or another finger (closing on air)], [#chk.stops.at("hand", default: 0)],
   [finger stops neither touching nor at a limit], [#chk.stops.stall],
+  [pads pressed per touching grasp (of #chk.n_tactile)], [#r2(chk.pressed_touching)],
+  [distal pads pressed per touching grasp], [#r2(chk.distal_pressed_touching)],
 )
 
 *Force over indentation.* The catalogue's stiffness of each material sets the softness of its contacts
-(`hapnb/sim/scene.py`: the stiffness in series with the pad rubber's, mapped to MuJoCo's contact time
-constant). The mean force the fingers press with and the mean force-weighted indentation it causes:
+(`hapnb/sim/scene.py`: the stiffness in series with the pad rubber's; for the ReFlex, times the pad's width, as
+the direct `solref` of each link–object pair, so that the force per millimetre does not depend on the bodies'
+masses; for the beam gripper, mapped to MuJoCo's contact time constant). The mean force the fingers press with and the mean force-weighted indentation it causes:
 
 #table(columns: 5, align: (left, right, right, right, right),
   table.header([material], [stiffness (kPa)], [force (N)], [indentation (mm)], [N/mm]),
