@@ -880,6 +880,9 @@ def test_the_reflex_constants_table_by_hand():
     assert float(table.loc["closing speed (spool)", "model"]) == pytest.approx(5.70, abs=0.01)
     assert table.loc["closing speed (spool)", "status"] == "differs"
     assert table.loc["finger 1-2 axle spacing", "status"] == "from the documents"
+    # The pad rubber's 1 MPa over the 20 mm finger: 20 N/mm, an estimate.
+    assert float(table.loc["contact force per mm on a rigid object", "model"]) == 20.0
+    assert table.loc["contact force per mm on a rigid object", "status"] == "estimate"
     assert set(table["status"]) <= {"from the documents", "estimate", "differs"}
 
 

@@ -27,6 +27,7 @@ import math
 import pandas as pd
 
 from .hands import Hand, reflex_takktile
+from .scene import contact_stiffness
 
 __all__ = ["DOCUMENTED", "reflex_constants"]
 
@@ -104,6 +105,11 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
     "distal link length": ("mm", None, "estimate (the maker's drawings, roughly)"),
     "distal flexure stiffness": ("N m/rad", None, "estimate"),
     "pad rubber stiffness": ("kPa", None, "estimate"),
+    "contact force per mm on a rigid object": (
+        "N/mm",
+        None,
+        "estimate: the pad rubber's stiffness over the finger's width (hapnb.sim.scene)",
+    ),
 }
 
 
@@ -130,6 +136,11 @@ def _model_values(hand: Hand) -> dict[str, object]:
         "distal link length": dist.length,
         "distal flexure stiffness": dist.stiffness,
         "pad rubber stiffness": hand.skin_stiffness,
+        "contact force per mm on a rigid object": (
+            contact_stiffness(math.inf, hand.skin_stiffness, hand.width) / 1000.0
+            if hand.contact == "material"
+            else None
+        ),
     }
 
 
