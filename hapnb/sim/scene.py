@@ -14,7 +14,8 @@ points in direction theta of the section's frame (for a free object this is
 the same as turning the object by theta, and it leaves the table alone).
 
 Pieces (:mod:`hapnb.sim.convex`) become geoms: a circle is a cylinder, a
-convex polygon a mesh prism; each is extruded over its height band. Convex
+convex polygon a mesh prism; each is extruded over its height band. A ball (a
+catalogue object with ``sphere_mm``) is one sphere resting on the table. Convex
 collisions return several contact points where two surfaces meet along a line
 or a face (MuJoCo's multi-CCD), not one point at an arbitrary end of it.
 
@@ -29,6 +30,13 @@ stable constraint) and belongs to the skin on a rigid body. The object's geoms
 get a higher ``priority`` than the fingers', so their ``solref``, ``solimp``
 and friction govern every contact they are part of. The report sets the
 measured force over indentation of each material beside its stiffness.
+
+That time constant makes the force per mm grow with the bodies' masses (MuJoCo's
+time-constant solref is mass-normalised). A hand with ``contact="material"`` (the
+ReFlex) has every link-object pair explicit instead, with a direct solref (-k, -b)
+chosen from the pair's ``diagApprox`` so that its force per mm is the two materials'
+(:func:`contact_stiffness`, :func:`material_contact`) whatever the masses; the beam
+gripper keeps the time constants.
 """
 
 from __future__ import annotations
@@ -54,7 +62,9 @@ __all__ = [
     "band_of",
     "build_scene",
     "contact_solref",
+    "contact_stiffness",
     "grasp_height",
+    "material_contact",
     "series_stiffness",
 ]
 
@@ -68,6 +78,10 @@ E_RIGID = 1000.0
 T_SOFT = 0.05
 #: solimp of every contact: impedance 0.95 -> 0.99 over 0.5 mm.
 SOLIMP = (0.95, 0.99, 0.0005, 0.5, 2.0)
+
+#: Impedance of a material contact (``Hand.contact == "material"``): 0.99 at any depth, so
+#: that its force per mm does not change with the depth (``SOLIMP`` ramps from 0.95).
+MATERIAL_SOLIMP = (0.99, 0.99, 0.0005, 0.5, 2.0)
 
 #: Friction-constraint settings of the drive's gear friction (the tendon's ``frictionloss``).
 #:
@@ -128,6 +142,55 @@ def contact_solref(stiffness_kpa: float, skin_kpa: float) -> tuple[float, float]
     return (t, 1.0)
 
 
+def contact_stiffness(stiffness_kpa: float, skin_kpa: float, width_mm: float) -> float:
+    """Force per indentation of a pad pressed into a material, N/m.
+
+    The material's stiffness in series with the pad rubber's (kPa), times the pad's
+    width: a strip pressed across the pad, whose force per unit length and unit depth is
+    of the order of the pair's modulus (plane strain). An estimate, set once.
+
+    Examples
+    --------
+    >>> round(contact_stiffness(math.inf, 1000.0, 20.0))  # 1 MPa x 20 mm
+    20000
+    """
+    return series_stiffness(stiffness_kpa, skin_kpa) * 1e3 * width_mm * _MM
+
+
+def material_contact(stiffness: float, inverse_weight: float) -> tuple[float, float]:
+    """Direct ``solref`` (-k, -b) of a pair with a given force per indentation.
+
+    MuJoCo's soft contact at rest: force = K d r / R, with ``K = k / d^2`` for a direct
+    solref, ``R = (1 - d) / d A`` and d the impedance (:data:`MATERIAL_SOLIMP`), A the
+    pair's ``diagApprox`` (the bodies' ``body_invweight0`` summed): force / r = k / ((1 - d)
+    A). So ``k = stiffness (1 - d) A`` gives the same force per mm whatever the bodies'
+    masses. The reference spring is critically damped (``b = 2 sqrt(k)``) and no stiffer
+    than the rigid time constant's (``k <= 1 / T_RIGID^2``, MuJoCo's stability bound of a
+    time constant of two steps): a pair that would be stiffer is clipped there.
+
+    Parameters
+    ----------
+    stiffness : float
+        Force per indentation, N/m (:func:`contact_stiffness`).
+    inverse_weight : float
+        The pair's A, 1/kg.
+
+    Returns
+    -------
+    (float, float)
+        The solref, both negative.
+
+    Examples
+    --------
+    >>> k, b = material_contact(1000.0, 50.0)
+    >>> round(-k, 6), round(-b, 6)  # 1000 x 0.01 x 50 = 500; 2 sqrt(500)
+    (500.0, 44.72136)
+    """
+    d = MATERIAL_SOLIMP[0]
+    k = min(stiffness * (1.0 - d) * inverse_weight, 1.0 / (T_RIGID * T_RIGID))
+    return (-k, -2.0 * math.sqrt(k))
+
+
 def grasp_height(catalogue: Catalogue, height_index: int, hand: Hand) -> float:
     """Height of the hand's centre line for a grasp at a height band, mm.
 
@@ -173,8 +236,8 @@ class Scene:
     pad_body : ndarray of int, shape (n_pads,)
         The link body that carries each pad, in pad order.
     pad_pos, pad_half : ndarray of shape (n_pads, 3)
-        Each pad's centre on its link's inner face and its half-sizes, in the link's
-        frame, m (the pad's footprint, reaching 2 mm either side of the surface). Pads are
+        Each pad's centre on its link's inner face (a fingertip pad: on the tilted fingertip
+        face) and its half-sizes, in the link's frame, m (the pad's footprint, reaching 2 mm either side of the surface). Pads are
         not sites of the model: MuJoCo would compute every site's pose at every step, and
         only the drawings need them.
     mocap_id : int
@@ -229,6 +292,24 @@ def _add_object(
         body.add_freejoint(name="object_free")
     n = 0
     shape: dict[str, tuple[float, float]] = {}  # geom name -> (side radius mm, contact kPa)
+    if obj.sphere_mm is not None:  # a ball: one sphere resting on the table
+        mat = obj.materials[0]
+        radius = obj.sphere_mm / 2
+        body.add_geom(
+            name="object_g0",
+            type=mujoco.mjtGeom.mjGEOM_SPHERE,
+            size=[radius * _MM, 0, 0],
+            pos=[0, 0, radius * _MM],
+            density=mat.density,
+            friction=[mat.friction, 0.005, 0.0001],
+            solref=list(contact_solref(mat.stiffness, hand.skin_stiffness)),
+            solimp=list(SOLIMP),
+            priority=1,
+            contype=_OBJECT_BITS[0],
+            conaffinity=_OBJECT_BITS[1],
+            rgba=[0.55, 0.6, 0.7, 1.0],
+        )
+        return {"object_g0": (radius, series_stiffness(mat.stiffness, hand.skin_stiffness))}
     for k, pieces in enumerate(obj.pieces):
         z0, z1 = band_of(catalogue, k)
         mat = obj.materials[k]
@@ -304,6 +385,8 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
         tendon.solref_friction = list(GEAR_SOLREF)
         tendon.solimp_friction = list(GEAR_SOLIMP)
         for j, link in enumerate(f.links):
+            if link.offset:  # the joint's axis, on the pad side of the previous one's
+                pos = [pos[0], -f.side * link.offset * _MM, 0]
             body = parent.add_body(name=f"{f.name}_l{j}", pos=pos)
             body.add_joint(
                 name=f"{f.name}_j{j}",
@@ -318,16 +401,43 @@ def _add_hand(spec: mujoco.MjSpec, hand: Hand) -> None:
             length = link.length * _MM
             half_t = hand.thickness / 2 * _MM
             pad_t = hand.pad_thickness * _MM
-            # The link: a rigid core with the pad rubber on its inner face, one box.
+            # The link: a rigid core with the pad rubber on its inner face, one box, its inner
+            # face link.surface(hand) from the axis (the pad side is -side along the link's y).
+            half_core = half_t + pad_t / 2
+            if link.pad_surface is None:
+                centre = -f.side * pad_t / 2
+            else:
+                centre = -f.side * (link.pad_surface * _MM - half_core)
+            corner = link.corner(hand)
+            flat = length if corner is None else corner * _MM
             body.add_geom(
                 name=f"{f.name}_l{j}_core",
                 type=mujoco.mjtGeom.mjGEOM_BOX,
-                size=[length / 2, half_t + pad_t / 2, half_w],
-                pos=[length / 2, -f.side * pad_t / 2, 0],
+                size=[flat / 2, half_core, half_w],
+                pos=[flat / 2, centre, 0],
                 mass=hand.link_mass,
                 rgba=[0.3, 0.3, 0.35, 1],
             )
-            if j == len(f.links) - 1:  # a rounded tip
+            if j == len(f.links) - 1 and link.fingertip is not None:
+                # The fingertip face: a box tilted by the face's tilt about the joint's axis,
+                # from the flat face's end to the link's end, the fingertip sensor on it.
+                tilt_deg = link.fingertip[2]
+                tilt = math.radians(tilt_deg)
+                c, s = math.cos(tilt), math.sin(tilt)
+                half_len = (length - flat) / c / 2
+                # Middle of the tilted face (link frame: x along, y with the pad on -side).
+                mid_x = flat + half_len * c
+                mid_in = link.surface(hand) * _MM - half_len * s
+                body.add_geom(
+                    name=f"{f.name}_tip",
+                    type=mujoco.mjtGeom.mjGEOM_BOX,
+                    size=[half_len, half_core, half_w],
+                    pos=[mid_x - half_core * s, -f.side * (mid_in - half_core * c), 0],
+                    quat=[math.cos(f.side * tilt / 2), 0, 0, math.sin(f.side * tilt / 2)],
+                    mass=0.001,
+                    rgba=[0.3, 0.3, 0.35, 1],
+                )
+            elif j == len(f.links) - 1:  # a rounded tip
                 body.add_geom(
                     name=f"{f.name}_tip",
                     type=mujoco.mjtGeom.mjGEOM_CYLINDER,
@@ -401,6 +511,39 @@ def _add_shells(
     )
 
 
+def _material_pairs(
+    spec: mujoco.MjSpec,
+    model: mujoco.MjModel,
+    hand: Hand,
+    shape: dict[str, tuple[float, float]],
+) -> mujoco.MjModel:
+    """Every link-object pair made explicit, its solref from the two materials; recompiled.
+
+    The links' automatic contacts with the object are excluded (MuJoCo's ``<exclude>``
+    leaves explicit pairs alone). Each pair's A is the two bodies' ``body_invweight0``
+    (translational) summed, read from the first compile; its friction is the object's.
+    """
+    iw = model.body_invweight0[:, 0]
+    obj = model.body("object").id
+    for f in hand.fingers:
+        for j in range(len(f.links)):
+            body = model.body(f"{f.name}_l{j}").id
+            spec.add_exclude(bodyname1=f"{f.name}_l{j}", bodyname2="object")
+            for g in np.flatnonzero(model.geom_bodyid == body):
+                if model.geom(int(g)).name.endswith("_shell"):
+                    continue  # finger-finger shells touch no object (_add_shells)
+                for name, (_, kpa) in shape.items():
+                    og = model.geom(name).id
+                    stiffness = contact_stiffness(kpa, math.inf, hand.width)
+                    pair = spec.add_pair(geomname1=model.geom(int(g)).name, geomname2=name)
+                    pair.condim = 3
+                    pair.solref = list(material_contact(stiffness, float(iw[body] + iw[obj])))
+                    pair.solimp = list(MATERIAL_SOLIMP)
+                    mu = float(model.geom_friction[og, 0])
+                    pair.friction = [mu, mu, 0.005, 0.0001, 0.0001]
+    return spec.compile()
+
+
 _SCENES: dict[tuple, Scene] = {}
 _SCENES_LOCK = threading.Lock()  # the simulator's threads share the cache
 
@@ -433,6 +576,8 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
     shape = _add_object(spec, catalogue, obj, hand)
     _add_hand(spec, hand)
     model = spec.compile()
+    if hand.contact == "material":
+        model = _material_pairs(spec, model, hand, shape)
     geom_radius = np.full(model.ngeom, math.inf)
     geom_kpa = np.full(model.ngeom, math.inf)
     for name, (radius, kpa) in shape.items():
@@ -440,11 +585,15 @@ def _build(catalogue: Catalogue, obj: CatalogueObject, hand: Hand) -> Scene:
         geom_kpa[model.geom(name).id] = kpa
     pad_body, pad_pos, pad_half = [], [], []
     for f in hand.fingers:
-        face = -f.side * (hand.thickness / 2 + hand.pad_thickness) * _MM
         for j, link in enumerate(f.links):
-            for centre in link.sensors:
+            face = -f.side * link.surface(hand) * _MM
+            for i, centre in enumerate(link.sensors):
                 pad_body.append(model.body(f"{f.name}_l{j}").id)
-                pad_pos.append([centre * _MM, face, 0.0])
+                if link.fingertip is not None and i == len(link.sensors) - 1:
+                    # On the tilted fingertip face (drawn untilted).
+                    pad_pos.append([centre * _MM, -f.side * link.fingertip[1] * _MM, 0.0])
+                else:
+                    pad_pos.append([centre * _MM, face, 0.0])
                 pad_half.append([hand.pad_length / 2 * _MM, 0.002, hand.width / 2 * _MM * 1.05])
     body = model.body("object").id
     geom_body = model.geom_bodyid
@@ -514,6 +663,7 @@ def build_scene(catalogue: Catalogue, object_id: object, hand: Hand) -> Scene:
         tuple(sorted({p.height for p in catalogue.poses})),
         tuple(s.spec for s in obj.sections),
         obj.materials,
+        obj.sphere_mm,
         hand,
     )
     with _SCENES_LOCK:
