@@ -148,7 +148,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/scenario1_fresh_accuracy.csv",
             "results/xia_hand_constants.csv",
         ),
-        minutes=0.4,
+        minutes=1.0,
     ),
     NotebookRun(
         "06-your-own-data.ipynb",
@@ -205,7 +205,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/planning_vs_eig_objects.json",
             "results/comparison_objects_summary.json",
         ),
-        minutes=3.3,
+        minutes=2.8,
     ),
     NotebookRun(
         "09-comparison-beams.ipynb",
@@ -230,7 +230,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/readings_beams.json",
             "results/planning_vs_eig_beams.json",
         ),
-        minutes=1.3,
+        minutes=1.7,
     ),
     NotebookRun(
         "10-policies-vs-optimum.ipynb",
