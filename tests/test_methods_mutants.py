@@ -787,25 +787,14 @@ def test_compare_with_printed_tolerance_is_a_twentieth_of_the_last_place():
     assert [m["column"] for m in out["mismatches"]] == ["c2"]
 
 
-def _two_beams():
-    from hapnb.beams.method import BeamProblem
-
-    n = 72  # 2 beams x 36 AoAs; hypothesis h = beam * 36 + start AoA shows class h + shift
-    return BeamProblem(
-        ["A", "B"],
-        [f"{b}@{a}" for b in "AB" for a in range(-170, 190, 10)],
-        np.arange(n),
-        (np.arange(n)[:, None] // 36) * 36 + (np.arange(n)[:, None] + np.arange(36)) % 36,
-        np.random.default_rng(0).random((n, 36, 3)),
-    )
-
-
 def test_threshold_sweep_gives_up_after_ten_glances_by_default():
+    from bad_inputs import _problem  # 2 beams x 36 AoAs: hypothesis h = beam * 36 + start AoA
+
     from hapnb.beams.method import threshold_sweep
 
     # Every class gets the same vote 1/72 > tau: no glance narrows anything, so every start
     # is unresolved when the paper's budget of 10 glances runs out.
-    problem = _two_beams()
+    problem = _problem()
     votes = np.full((72, 72), 1 / 72)
     table, runs = threshold_sweep(problem, votes, taus=(0.005,), progress=False)
     assert table.loc[0, "unresolved"] == 72
