@@ -222,7 +222,16 @@ def mutation(session: nox.Session) -> None:
     sensors directly.
     """
     _install(session, "mutation")
-    env = {"HAPNB_SIM_CACHE": str(Path(session.virtualenv.location) / "sim-cache")}
+    # One BLAS/OpenMP thread: mutmut forks its workers from a process whose numerical
+    # libraries have started their thread pools, and a forked child can wait for ever on a
+    # lock a thread held at the fork (workers idle at 0% CPU until mutmut times them out,
+    # counted as "timeout" though no test ran to its end).
+    env = {
+        "HAPNB_SIM_CACHE": str(Path(session.virtualenv.location) / "sim-cache"),
+        "OMP_NUM_THREADS": "1",
+        "OPENBLAS_NUM_THREADS": "1",
+        "MKL_NUM_THREADS": "1",
+    }
     if session.posargs:
         session.run("mutmut", *session.posargs, env=env)
         return
