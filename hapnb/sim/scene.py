@@ -44,11 +44,12 @@ from __future__ import annotations
 import math
 import threading
 from dataclasses import dataclass
+from typing import Any
 
 import mujoco
 import numpy as np
 
-from .catalogue import Catalogue, CatalogueObject
+from .catalogue import Catalogue, CatalogueObject, Material
 from .convex import Circle
 from .hands import Hand
 
@@ -283,6 +284,21 @@ def series_stiffness(stiffness_kpa: float, skin_kpa: float) -> float:
     return 1.0 / (1.0 / stiffness_kpa + 1.0 / skin_kpa)
 
 
+def _object_geom(n: int, mat: Material, hand: Hand) -> dict[str, Any]:
+    """The attributes every geom of an object shares: name, material and contact, bits."""
+    return {
+        "name": f"object_g{n}",
+        "density": mat.density,
+        "friction": [mat.friction, 0.005, 0.0001],
+        "solref": list(contact_solref(mat.stiffness, hand.skin_stiffness)),
+        "solimp": list(SOLIMP),
+        "priority": 1,
+        "contype": _OBJECT_BITS[0],
+        "conaffinity": _OBJECT_BITS[1],
+        "rgba": [0.55, 0.6, 0.7, 1.0],
+    }
+
+
 def _add_object(
     spec: mujoco.MjSpec, catalogue: Catalogue, obj: CatalogueObject, hand: Hand
 ) -> dict[str, tuple[float, float]]:
@@ -296,36 +312,17 @@ def _add_object(
         mat = obj.materials[0]
         radius = obj.sphere_mm / 2
         body.add_geom(
-            name="object_g0",
             type=mujoco.mjtGeom.mjGEOM_SPHERE,
             size=[radius * _MM, 0, 0],
             pos=[0, 0, radius * _MM],
-            density=mat.density,
-            friction=[mat.friction, 0.005, 0.0001],
-            solref=list(contact_solref(mat.stiffness, hand.skin_stiffness)),
-            solimp=list(SOLIMP),
-            priority=1,
-            contype=_OBJECT_BITS[0],
-            conaffinity=_OBJECT_BITS[1],
-            rgba=[0.55, 0.6, 0.7, 1.0],
+            **_object_geom(0, mat, hand),
         )
         return {"object_g0": (radius, series_stiffness(mat.stiffness, hand.skin_stiffness))}
     for k, pieces in enumerate(obj.pieces):
         z0, z1 = band_of(catalogue, k)
         mat = obj.materials[k]
-        solref = contact_solref(mat.stiffness, hand.skin_stiffness)
         for piece in pieces:
-            geom_kw = {
-                "name": f"object_g{n}",
-                "density": mat.density,
-                "friction": [mat.friction, 0.005, 0.0001],
-                "solref": list(solref),
-                "solimp": list(SOLIMP),
-                "priority": 1,
-                "contype": _OBJECT_BITS[0],
-                "conaffinity": _OBJECT_BITS[1],
-                "rgba": [0.55, 0.6, 0.7, 1.0],
-            }
+            geom_kw = _object_geom(n, mat, hand)
             contact_kpa = series_stiffness(mat.stiffness, hand.skin_stiffness)
             shape[f"object_g{n}"] = (
                 piece.r if isinstance(piece, Circle) else math.inf,
