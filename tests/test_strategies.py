@@ -10,6 +10,7 @@ from hypothesis.extra.numpy import arrays
 from hapnb.strategies.evaluation import Trial, evaluate, exact_measure, identify, summarise
 from hapnb.strategies.gains import (
     binary_entropy,
+    choose_pose_ig,
     expected_information_gain,
     expected_information_gain_exact,
 )
@@ -509,3 +510,28 @@ def test_bank_draws_refuse_an_empty_pool():
 
     with pytest.raises(ValueError, match="pool 1 must be a non-empty"):
         BankDraws([np.array([1]), np.array([])], lambda *_: 0, np.random.default_rng(0))
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    arrays(np.int8, (6, 5), elements=st.integers(0, 2)),
+    st.lists(st.tuples(arrays(bool, 6), arrays(bool, 5)), min_size=1, max_size=12),
+)
+def test_ig_policy_kept_choices_equal_algorithm_1(labels, states):
+    """IGPolicy keeps each choice by (candidates, available): asked again in any order, and
+    for states that differ in one mask only, it answers as Algorithm 1 does afresh."""
+
+    class Fixed:
+        def __init__(self, mask):
+            self.mask = mask
+
+        def candidates(self):
+            return self.mask
+
+    policy = IGPolicy(labels)
+    rng = np.random.default_rng(0)
+    for candidates, available in [*states, *reversed(states)]:
+        candidates = candidates.copy()
+        candidates[0] = True  # an identification always has a candidate
+        got = policy.choose(Fixed(candidates), available, rng)
+        assert got == choose_pose_ig(labels, candidates, available)

@@ -76,9 +76,18 @@ def costs_after(table: np.ndarray, previous: int | npt.ArrayLike | None) -> np.n
 
 @dataclass
 class IGPolicy(Memoryless):
-    """Algorithm 1 on the label table, over the identifier's current candidates."""
+    """Algorithm 1 on the label table, over the identifier's current candidates.
+
+    Algorithm 1's choice is a function of the candidates and the available poses alone
+    (its ties go to the lowest index, no randomness), and the identifications of one
+    evaluation pass through the same few of them many times: each choice is kept, keyed
+    by the two masks, and computed once (``_chosen``); ``labels`` is not to change after.
+    """
 
     labels: np.ndarray
+    _chosen: dict[tuple[bytes, bytes], int | None] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def choose(
         self,
@@ -86,7 +95,12 @@ class IGPolicy(Memoryless):
         available: np.ndarray,
         rng: np.random.Generator,  # noqa: ARG002 - one signature for every policy
     ) -> int | None:
-        return choose_pose_ig(self.labels, identifier.candidates(), available)
+        candidates = np.asarray(identifier.candidates())
+        mask = np.asarray(available, dtype=bool)
+        key = (candidates.tobytes() + str(candidates.dtype).encode(), mask.tobytes())
+        if key not in self._chosen:
+            self._chosen[key] = choose_pose_ig(self.labels, candidates, mask)
+        return self._chosen[key]
 
 
 @dataclass
