@@ -24,7 +24,15 @@
    h is in, I(H; X) = I(Z; X) + I(H; X | Z), so
    -d I(pi') <= I(pi) - I(pi') <= d log n + h2(d), with h2 the binary entropy:
    at most ``tail * log(n_hypotheses) + h2(tail)`` nats (2e-5 for tail = 1e-6 and 324
-   hypotheses). :meth:`ReadingGain.gains` returns ``se * Z`` plus this bound.
+   hypotheses).
+3. *Rounding.* The log-densities are kept and combined in float32 (half the memory of
+   float64 to gather and exponentiate, a quarter of the time of float64's ``exp``): each is
+   stored within eps = 2^-24 of its magnitude, and the log of a sum of k float32 terms
+   (pairwise) is within (log2 k + 4) eps, so every term ``log p(x | h) - log sum_h' ...``
+   is within ``2 eps (2 L + log2 k + 4)`` nats of its float64 value, with L the largest
+   finite |log-density| of the table (twice the bound, for the float32 ``exp`` and ``log``).
+
+:meth:`ReadingGain.gains` returns ``se * Z`` plus the truncation and rounding bounds.
 
 Every decision's work is bounded: when the kept hypotheses k over the a actions would need
 more than ``max_cells`` = a k^2 m log-densities, fewer draws are used (the error above then
@@ -50,6 +58,10 @@ from hapnb.strategies.reading_likelihood import (
     fit_reading_likelihood,
 )
 from hapnb.strategies.ties import first_best
+
+#: The type the Monte Carlo EIG's log-density table is kept and combined in
+#: (:class:`ReadingGain`): half the memory of float64 to gather and exponentiate.
+_TABLE_DTYPE = np.float32
 
 __all__ = [
     "ReadingEIGPolicy",
@@ -198,7 +210,9 @@ class ReadingGain:
             z = draws[[where[int(c)] for c in cls]].reshape(-1, draws.shape[-1])
             ll = self.model.log_density_z(z, cls).reshape(len(cls), self.n_samples, len(cls))
             table[s, : len(cls), :, : len(cls)] = ll
-        self._table = table
+        self._table = table.astype(_TABLE_DTYPE)
+        finite = np.isfinite(table)
+        self._largest = float(np.abs(table[finite]).max()) if finite.any() else 0.0
         self._set_of = set_of
         pos = np.empty_like(self.class_of)
         for a in range(self.class_of.shape[1]):
@@ -220,10 +234,12 @@ class ReadingGain:
                 t = t[:, keep][:, :, :, keep]
             return t[:, :, :m]
         pos = self._pos[:, keep]
-        s = self._set_of[:, None, None, None]
-        return self._table[
-            s, pos[:, :, None, None], np.arange(m)[None, None, :, None], pos[:, None, None, :]
-        ]
+        # Action by action, rows then columns (two plain takes: a third of the time of one
+        # four-index gather).
+        out = np.empty((pos.shape[0], keep.size, m, keep.size), dtype=self._table.dtype)
+        for a, s in enumerate(self._set_of):
+            np.take(self._table[s, pos[a], :m], pos[a], axis=2, out=out[a])
+        return out
 
     def kept(self, belief: np.ndarray) -> np.ndarray:
         """Hypotheses kept: all but the smallest entries holding at most ``tail`` of the belief."""
@@ -259,15 +275,20 @@ class ReadingGain:
         m = int(min(self.n_samples, max(2, self.max_cells // max(1, n_act * k * k))))
         g = self._gather(keep, m)  # (A, k, m, k)
         own = np.diagonal(g, axis1=1, axis2=3).transpose(0, 2, 1)  # (A, k, m): log p(r | h)
-        shifted = g + np.log(w)
-        top = shifted.max(axis=3)
-        mix = top + np.log(np.exp(shifted - top[..., None]).sum(axis=3))
-        inf = own - mix  # (A, k, m)
+        # log sum_j w_j p(r | j), in place on one (A, k, m, k) array of _TABLE_DTYPE.
+        shifted = g + np.log(w).astype(g.dtype)
+        top = shifted.max(axis=3, keepdims=True)
+        shifted -= top
+        np.exp(shifted, out=shifted)
+        mix = top[..., 0] + np.log(shifted.sum(axis=3))
+        inf = (own - mix).astype(float)  # (A, k, m)
         gain = (w[None, :] * inf.mean(axis=2)).sum(axis=1)
         se = np.sqrt((w[None, :] ** 2 * inf.var(axis=2, ddof=1)).sum(axis=1) / m)
         d = min(dropped, 0.5)
         bound = d * np.log(pi.size) - xlogy(d, d) - xlogy(1 - d, 1 - d) if d > 0 else 0.0
-        return gain, self.Z * se + bound
+        eps = float(np.finfo(_TABLE_DTYPE).eps) / 2  # float32's unit roundoff, 2^-24
+        rounding = 2 * eps * (2 * self._largest + np.log2(max(k, 1)) + 4)
+        return gain, self.Z * se + bound + rounding
 
 
 @dataclass
