@@ -5,6 +5,9 @@
 #let s2 = json("results/scenario2_summary.json")
 #let st1 = json("results/sim_table1_summary.json")
 #let hand = csv("results/xia_hand_constants.csv", row-type: dictionary)
+#let checks = json("results/sim_physics_checks.json")
+#let model_chk = checks.at("xia2021-objects")
+#let driver_chk = checks.at("xia2021-objects, driver force limit")
 #let before = toml("xia_hand_before.toml").xia2021
 #let solid = toml("xia_hand_before.toml").xia2021_solid
 #let px = toml("../data/external/paper_values.toml").xia2021
@@ -63,9 +66,13 @@ the value of the maker's documents (`RightHandRobotics/reflex-ros-pkg`: the URDF
 Where the model differs from the documents it is a *deviation*. Built from the documents now: the sensor positions
 and their pitch, the pad surfaces' distance from the axles, the distal joint's place and the fingertip sensor on its
 tilted face (`tf_geometry.yaml`; the distal frame stands out from the flexure's centre as `reflex/src/tf_broadcaster.cpp`
-places it), each pad one sensor pitch long. Not built: the documented closing speed (the driver's default motor speed)
-and the force limit the driver's overload threshold implies; both are deviations, their documented values beside the
-model's in the table. The palm and the fingers are solid to each other (`Hand.palm_collision`,
+places it), each pad one sensor pitch long, and the closing speed: the driver's default motor speed at the spool
+(`reflex_takktile.yaml`), where the model closed about twice as fast before. Not built: the force limit the
+driver's overload threshold implies. At it (notebook 04, `hapnb.sim.reflex.at_driver_force_limit`), over the
+#driver_chk.n_grasps noise-free grasps, the links sink up to #r2(driver_chk.deepest_rigid_mm) mm into rigid objects
+(#r2(model_chk.deepest_rigid_mm) mm at the model's limit) and push #pct(driver_chk.moved_share) of the objects
+(#pct(model_chk.moved_share)), by #r2(driver_chk.mean_shift_mm) mm on average: the contacts from the pads' rubber
+cannot carry that force, so the limit stays a deviation, its documented value beside the model's in the table. The palm and the fingers are solid to each other (`Hand.palm_collision`,
 `Hand.finger_collision`): a grasp of air ends with the fingers on each other or on the palm.
 
 The two balls are spheres of the catalogue's diameter (the rules of tennis give the ball's range), no longer

@@ -149,8 +149,8 @@ def _report_speeds(name, frame, diag):
 @pytest.mark.xfail(
     strict=True,
     reason="not met (issue 21): with the documented pad geometry and the material contacts, "
-    "1.4 % of the grasps still slip after the 1.5 s hold, the fastest finger at 0.45 rad/s "
-    "(object 22, pose 9)",
+    "at the driver's 3.0 rad/s 2.2 % of the grasps still slip after the 1.5 s hold, the fastest "
+    "finger at 0.68 rad/s (object 16, pose 7; 1.4 % and 0.45 rad/s at 5.7 rad/s)",
 )
 def test_fingers_settle_by_the_end_of_every_object_grasp(xia):
     # Fingers stop only on contact at the torque limit or at a joint limit, and they do stop:
@@ -227,11 +227,20 @@ def test_stiffer_object_lets_the_fingers_travel_less(balls):
     assert travel[12] < travel[11]
 
 
-def test_stiffer_object_reads_higher_pressure(balls):
+def test_stiffer_object_presses_no_more_pads(balls):
+    """A stiffer ball's contact patch is no wider (Hertz), so it presses no more pads.
+
+    (Before 2026-12-17 this test asked for a higher peak pressure on the stiffer ball. That
+    held at a closing speed of 5.7 rad/s, where the links' impact pressed both balls with
+    8 N; at the driver's 3.0 rad/s the settled force is what the torque limit gives over
+    each contact's lever arm, 6.8 N on the softer ball and 6.3 N on the stiffer one, and the
+    peak follows the force: not a property of the stiffness.)
+    """
     tactile = balls[[c for c in sensor_columns_of(balls) if "angle" not in c]]
+    pressed = (tactile > 0).sum(axis=1).groupby(balls["object"]).mean()
     peak = tactile.max(axis=1).groupby(balls["object"]).mean()
-    print(f"peak pressure (kPa): {peak.to_dict()}")
-    assert peak[12] >= peak[11]
+    print(f"pads pressed: {pressed.to_dict()}, peak pressure (kPa): {peak.round(2).to_dict()}")
+    assert pressed[12] <= pressed[11]
 
 
 #: Pads pressed per touching grasp of the ReFlex before it was built from its documents
@@ -242,9 +251,10 @@ _PRESSED_BEFORE, _DISTAL_BEFORE = 5.78, 0.38
 
 @pytest.mark.xfail(
     strict=True,
-    reason="not met (issue 21): a touching grasp presses 6.6 of 27 pads but only 0.58 distal "
-    "pads (before: 5.78 and 0.38); the distal links of fingers stopped on a round side seldom "
-    "reach it",
+    reason="not met (issue 21): a touching grasp presses 6.19 of 27 pads but only 0.65 distal "
+    "pads at the driver's 3.0 rad/s (6.57 and 0.58 at 5.7 rad/s; 5.78 and 0.38 before the "
+    "hand was built from its documents); the distal links of fingers stopped on a round side "
+    "seldom reach it",
 )
 def test_touching_grasps_press_pads_on_both_links(xia):
     # An under-actuated finger wraps: once its proximal link stops on the object, the
@@ -280,8 +290,9 @@ def _box_turns(offset_deg: float) -> np.ndarray:
 
 @pytest.mark.xfail(
     strict=True,
-    reason="not met (issue 21): boxes grasped 15 degrees off their faces turn 2.1 degrees "
-    "towards the fingers on average (14 % of the offset; 2.7 degrees, 18 %, before)",
+    reason="not met (issue 21): boxes grasped 15 degrees off their faces turn 1.69 degrees "
+    "towards the fingers on average (11 % of the offset; 2.1 degrees at 5.7 rad/s, 2.7 "
+    "before the hand was built from its documents)",
 )
 def test_boxes_off_by_15_degrees_square_up_towards_the_fingers():
     # A box grasped 15 degrees off its faces (either way) is turned by the closing fingers
@@ -876,6 +887,7 @@ def test_an_approach_whose_last_chunk_is_one_step_is_shared_too():
 
 
 def test_the_reflex_constants_table_by_hand():
+    from hapnb.sim.hands import reflex_takktile
     from hapnb.sim.reflex import reflex_constants
 
     table = reflex_constants().set_index("quantity")
@@ -883,9 +895,12 @@ def test_the_reflex_constants_table_by_hand():
     assert float(table.loc["force limit (spool)", "document"]) == pytest.approx(
         350 / 1023 * 2.5, abs=1e-3
     )
-    # Today's ramp: 245 degrees of spool in 0.75 s, 5.70 rad/s, against the driver's 3.0.
-    assert float(table.loc["closing speed (spool)", "model"]) == pytest.approx(5.70, abs=0.01)
-    assert table.loc["closing speed (spool)", "status"] == "differs"
+    # The ramp: 245 degrees of spool (4.276 rad) at the driver's 3.0 rad/s, in 1.425 s.
+    assert float(table.loc["closing speed (spool)", "model"]) == pytest.approx(3.0, abs=0.01)
+    assert table.loc["closing speed (spool)", "status"] == "from the documents"
+    assert reflex_takktile().close_time == pytest.approx(4.2761 / 3.0, abs=1e-3)
+    # The force limit is not the driver's: a deviation, stated.
+    assert table.loc["force limit (spool)", "status"] == "differs"
     assert table.loc["finger 1-2 axle spacing", "status"] == "from the documents"
     # The pad rubber's 1 MPa over the 20 mm finger: 20 N/mm, an estimate.
     assert float(table.loc["contact force per mm on a rigid object", "model"]) == 20.0
@@ -1175,8 +1190,9 @@ def test_the_reflex_never_overlaps_itself_at_any_step():
     strict=True,
     reason="not met (issue 21): with the contacts' force per mm from the materials (20 N/mm "
     "for a rigid object on the pad, hapnb.sim.scene.material_contact), the links sink up to "
-    "5.0 mm into a rigid object while they close (object 19, 0 degrees; 3.1 mm with the "
-    "time constants before); the settled state stays within 1 mm",
+    "3.9 mm into a rigid object while they close at the driver's 3.0 rad/s (object 5, 135 "
+    "degrees; 5.0 mm at 5.7 rad/s, 3.1 mm with the time constants before); the settled state "
+    "stays within 1 mm",
 )
 def test_the_reflex_stays_out_of_rigid_objects_at_every_step():
     traces = _reflex_traces()

@@ -530,8 +530,8 @@ def test_ig_policy_kept_choices_equal_algorithm_1(labels, states):
 
     policy = IGPolicy(labels)
     rng = np.random.default_rng(0)
-    for candidates, available in [*states, *reversed(states)]:
-        candidates = candidates.copy()
+    for drawn, available in [*states, *reversed(states)]:
+        candidates = drawn.copy()
         candidates[0] = True  # an identification always has a candidate
         got = policy.choose(Fixed(candidates), available, rng)
         assert got == choose_pose_ig(labels, candidates, available)

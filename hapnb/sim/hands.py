@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["Finger", "Hand", "Link", "reflex_takktile"]
+__all__ = ["DEFAULT_MOTOR_SPEED", "REFLEX_SPOOL_DEG", "Finger", "Hand", "Link", "reflex_takktile"]
 
 
 @dataclass(frozen=True)
@@ -287,6 +287,15 @@ class Hand:
         return sum(len(link.sensors) for f in self.fingers for link in f.links)
 
 
+#: The ReFlex driver's default motor speed, rad/s (reflex-ros-pkg
+#: ``reflex/yaml/reflex_takktile.yaml``: ``default_motor_speed`` 3.0, ``max_motor_speed``
+#: 3.5), taken as the spool's closing speed (the spool turns 1:1 with the servo: assumed).
+DEFAULT_MOTOR_SPEED = 3.0
+#: The spool's closing ramp of :func:`reflex_takktile`, degrees: open at -25, every joint
+#: at its upper limit (proximal 120, distal 100) at 220.
+REFLEX_SPOOL_DEG = 245.0
+
+
 def reflex_takktile() -> Hand:
     """A ReFlex-TakkTile-like hand: three under-actuated fingers, 9 pressure sensors each.
 
@@ -317,11 +326,14 @@ def reflex_takktile() -> Hand:
 
     The fingers are driven by Dynamixel servos (the ReFlex driver is a wrapper on ROS's
     dynamixel controllers); the closing ramp of 245 degrees of spool (open at -25, all
-    joints at their limits at 220) takes 0.75 s, about the no-load speed of an MX-28
-    (55 rpm, 330 degrees/s), taken as the spool's top speed. (It was 0.25 s, i.e. 980
-    degrees/s, before: the links then struck the object at up to 1.3 m/s and the grasp
-    ended where the rebound left it, which changed with the approach angle by far more
-    than the sensor noise.)
+    joints at their limits at 220, :data:`REFLEX_SPOOL_DEG`) runs at the driver's default
+    motor speed, 3.0 rad/s (:data:`DEFAULT_MOTOR_SPEED`): 1.43 s. (Before 2026-12-17 it took
+    0.75 s, 5.7 rad/s, about the no-load speed of an MX-28, 55 rpm; before that 0.25 s, at
+    which the links struck the object at up to 1.3 m/s and the grasp ended where the rebound
+    left it.) The force limit stays 0.12 N m, not the 0.86 N m the driver's overload
+    threshold implies (:func:`hapnb.sim.reflex.reflex_constants`): at that force the
+    material contacts let the links sink up to 11 mm into rigid objects (notebook 04 runs the
+    physics checks at both limits: ``sim_physics_checks.json``), so it is a deviation.
     """
     # reflex-ros-pkg reflex/yaml/tf_geometry.yaml: proximal_sensors origin_x and origin_z
     # (the pad surface), distal origin [0.068, 0, 0.0025] (the distal flexure's centre, 68 mm
@@ -369,7 +381,7 @@ def reflex_takktile() -> Hand:
         torque_limit=0.12,
         servo_gain=3.0,
         damping=0.002,
-        close_time=0.75,
+        close_time=math.radians(REFLEX_SPOOL_DEG) / DEFAULT_MOTOR_SPEED,
         settle_time=1.5,  # the longest hold: most grasps settle well before (was 0.5 s)
         link_mass=0.03,
         skin_stiffness=1000.0,

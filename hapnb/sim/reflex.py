@@ -22,14 +22,15 @@ coordinate turns 1:1 with the motor (the TakkTile driver's yaml gives no gear ra
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import pandas as pd
 
-from .hands import Hand, reflex_takktile
+from .hands import DEFAULT_MOTOR_SPEED, Hand, reflex_takktile
 from .scene import contact_stiffness
 
-__all__ = ["DOCUMENTED", "reflex_constants"]
+__all__ = ["DOCUMENTED", "DRIVER_FORCE_LIMIT", "at_driver_force_limit", "reflex_constants"]
 
 _URDF = "reflex-ros-pkg: reflex_visualizer/urdf/full_reflex_model.urdf.xacro"
 _TF = "reflex-ros-pkg: reflex/yaml/tf_geometry.yaml"
@@ -42,8 +43,8 @@ MX28_STALL_TORQUE = 2.5
 OVERLOAD_THRESHOLD = 350.0
 #: One Dynamixel load unit as a share of the stall torque (DXL_MX28_TORQUE_TO_RATIO).
 LOAD_UNIT = 1.0 / 1023.0
-#: The driver's default motor speed, rad/s (reflex_takktile.yaml).
-DEFAULT_MOTOR_SPEED = 3.0
+#: The force limit the driver's overload threshold implies at the spool, N m (0.855).
+DRIVER_FORCE_LIMIT = OVERLOAD_THRESHOLD * LOAD_UNIT * MX28_STALL_TORQUE
 
 #: The distal link's frame, mm out from the distal joint's centre along the link
 #: (reflex-ros-pkg reflex/src/tf_broadcaster.cpp: origin + 0.008 (cos, sin) of the angle):
@@ -97,7 +98,7 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
     ),
     "force limit (spool)": (
         "N m",
-        OVERLOAD_THRESHOLD * LOAD_UNIT * MX28_STALL_TORQUE,
+        DRIVER_FORCE_LIMIT,
         _DRIVER + " (overload_threshold 350) x 1/1023 x " + _MX28 + " stall torque 2.5 N m",
     ),
     "finger width": ("mm", None, "estimate (the maker's drawings, roughly)"),
@@ -158,6 +159,16 @@ def _agrees(model: object, document: object) -> bool:
     return len(a) == len(b) and all(
         math.isclose(float(x), float(y), rel_tol=0.02) for x, y in zip(a, b, strict=True)
     )
+
+
+def at_driver_force_limit(hand: Hand | None = None) -> Hand:
+    """The hand with the force limit the driver implies (:data:`DRIVER_FORCE_LIMIT`).
+
+    Not the default (see :func:`~hapnb.sim.hands.reflex_takktile`): a comparison, for the
+    physics checks at the documented limit beside the model's.
+    """
+    hand = reflex_takktile() if hand is None else hand
+    return dataclasses.replace(hand, torque_limit=DRIVER_FORCE_LIMIT)
 
 
 def reflex_constants(hand: Hand | None = None) -> pd.DataFrame:
