@@ -8,6 +8,7 @@
 #let checks = json("results/sim_physics_checks.json")
 #let model_chk = checks.at("xia2021-objects")
 #let driver_chk = checks.at("xia2021-objects, driver force limit")
+#let paper_chk = checks.at("xia2021-objects, paper closing speed")
 #let before = toml("xia_hand_before.toml").xia2021
 #let solid = toml("xia_hand_before.toml").xia2021_solid
 #let px = toml("../data/external/paper_values.toml").xia2021
@@ -67,7 +68,13 @@ Where the model differs from the documents it is a *deviation*. Built from the d
 and their pitch, the pad surfaces' distance from the axles, the distal joint's place and the fingertip sensor on its
 tilted face (`tf_geometry.yaml`; the distal frame stands out from the flexure's centre as `reflex/src/tf_broadcaster.cpp`
 places it), each pad one sensor pitch long, and the closing speed: the driver's default motor speed at the spool
-(`reflex_takktile.yaml`), where the model closed about twice as fast before. Not built: the force limit the
+(`reflex_takktile.yaml`), where the model closed about twice as fast before. The paper's own grasps closed slower
+still, 3 rad over 6 s (section 4.1), a sixth of that: a deviation, kept for the simulation's time. At the paper's
+rate (`hapnb.sim.reflex.at_paper_closing_speed`, notebook 04) a touching grasp presses
+#r2(paper_chk.pressed_touching) pads, #r2(paper_chk.distal_pressed_touching) of them distal
+(#r2(model_chk.pressed_touching) and #r2(model_chk.distal_pressed_touching) at the driver's speed), the links sink
+up to #r2(paper_chk.deepest_rigid_mm) mm into rigid objects (#r2(model_chk.deepest_rigid_mm) mm) and
+#pct(paper_chk.moved_share) of the objects are pushed (#pct(model_chk.moved_share)). Not built: the force limit the
 driver's overload threshold implies. At it (notebook 04, `hapnb.sim.reflex.at_driver_force_limit`), over the
 #driver_chk.n_grasps noise-free grasps, the links sink up to #r2(driver_chk.deepest_rigid_mm) mm into rigid objects
 (#r2(model_chk.deepest_rigid_mm) mm at the model's limit) and push #pct(driver_chk.moved_share) of the objects

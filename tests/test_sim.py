@@ -899,6 +899,10 @@ def test_the_reflex_constants_table_by_hand():
     assert float(table.loc["closing speed (spool)", "model"]) == pytest.approx(3.0, abs=0.01)
     assert table.loc["closing speed (spool)", "status"] == "from the documents"
     assert reflex_takktile().close_time == pytest.approx(4.2761 / 3.0, abs=1e-3)
+    # The paper's grasps closed 3 rad over 6 s (Xia et al. 2021, section 4.1): a deviation.
+    paper = table.loc["closing speed of the paper's grasps (spool)"]
+    assert float(paper["document"]) == 0.5
+    assert paper["status"] == "differs"
     # The force limit is not the driver's: a deviation, stated.
     assert table.loc["force limit (spool)", "status"] == "differs"
     assert table.loc["finger 1-2 axle spacing", "status"] == "from the documents"

@@ -30,7 +30,14 @@ import pandas as pd
 from .hands import DEFAULT_MOTOR_SPEED, Hand, reflex_takktile
 from .scene import contact_stiffness
 
-__all__ = ["DOCUMENTED", "DRIVER_FORCE_LIMIT", "at_driver_force_limit", "reflex_constants"]
+__all__ = [
+    "DOCUMENTED",
+    "DRIVER_FORCE_LIMIT",
+    "PAPER_CLOSING_SPEED",
+    "at_driver_force_limit",
+    "at_paper_closing_speed",
+    "reflex_constants",
+]
 
 _URDF = "reflex-ros-pkg: reflex_visualizer/urdf/full_reflex_model.urdf.xacro"
 _TF = "reflex-ros-pkg: reflex/yaml/tf_geometry.yaml"
@@ -45,6 +52,9 @@ OVERLOAD_THRESHOLD = 350.0
 LOAD_UNIT = 1.0 / 1023.0
 #: The force limit the driver's overload threshold implies at the spool, N m (0.855).
 DRIVER_FORCE_LIMIT = OVERLOAD_THRESHOLD * LOAD_UNIT * MX28_STALL_TORQUE
+#: The closing speed of the paper's grasps, rad/s: "all fingers are commanded to move 3 rad
+#: over 6 s" (Xia et al. 2021, section 4.1), a sixth of the driver's default.
+PAPER_CLOSING_SPEED = 3.0 / 6.0
 
 #: The distal link's frame, mm out from the distal joint's centre along the link
 #: (reflex-ros-pkg reflex/src/tf_broadcaster.cpp: origin + 0.008 (cos, sin) of the angle):
@@ -96,6 +106,11 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
         DEFAULT_MOTOR_SPEED,
         _DRIVER + " (default_motor_speed; max 3.5), spool 1:1 with the motor (assumed)",
     ),
+    "closing speed of the paper's grasps (spool)": (
+        "rad/s",
+        PAPER_CLOSING_SPEED,
+        "Xia et al. 2021, section 4.1 (3 rad over 6 s)",
+    ),
     "force limit (spool)": (
         "N m",
         DRIVER_FORCE_LIMIT,
@@ -131,6 +146,7 @@ def _model_values(hand: Hand) -> dict[str, object]:
         "proximal pad surface from the axle": prox.surface(hand),
         "distal pad surface from the axle": dist.surface(hand),
         "closing speed (spool)": math.radians(spool) / hand.close_time,
+        "closing speed of the paper's grasps (spool)": math.radians(spool) / hand.close_time,
         "force limit (spool)": hand.torque_limit,
         "finger width": hand.width,
         "link core thickness": hand.thickness,
@@ -169,6 +185,19 @@ def at_driver_force_limit(hand: Hand | None = None) -> Hand:
     """
     hand = reflex_takktile() if hand is None else hand
     return dataclasses.replace(hand, torque_limit=DRIVER_FORCE_LIMIT)
+
+
+def at_paper_closing_speed(hand: Hand | None = None) -> Hand:
+    """The hand closing at the paper's rate (:data:`PAPER_CLOSING_SPEED`, 3 rad over 6 s).
+
+    Not the default: it is a sixth of the driver's default speed, and the settled grasps
+    change little for about twice the simulated time (notebook 04 checks both); a
+    comparison, for the physics checks at the paper's rate beside the model's.
+    """
+    hand = reflex_takktile() if hand is None else hand
+    f1 = hand.fingers[0]
+    spool = sum(link.range_deg[1] for link in f1.links) + hand.open_angle
+    return dataclasses.replace(hand, close_time=math.radians(spool) / PAPER_CLOSING_SPEED)
 
 
 def reflex_constants(hand: Hand | None = None) -> pd.DataFrame:
