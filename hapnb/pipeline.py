@@ -32,6 +32,7 @@ import ast
 import difflib
 import json
 import multiprocessing
+import os
 import re
 import sys
 import time
@@ -445,10 +446,27 @@ def _mark(results_dir: Path, name: str, status: str | None) -> None:
         path.unlink(missing_ok=True)
 
 
+#: Thread pools of the numerical libraries, one thread each in every notebook's kernel
+#: (:func:`_execute`), unless the caller's environment sets them. Two notebooks run at
+#: once on a two-core machine, each with MuJoCo's rollout threads and joblib's workers;
+#: OpenMP (scikit-learn's k-means) and OpenBLAS threads busy-wait for work, and spread over
+#: cores already taken they made a notebook several times slower than alone. Notebook 06 on
+#: a warm cache, measured on 2026-12-17: 17 s alone; 71 s beside two processes simulating
+#: grasps on two threads each, with the libraries' default threads, and 16 s with one.
+#: One thread in every kernel, whatever ``jobs``, so the results do not depend on it.
+KERNEL_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
 def _execute(source: str, target: str, parameters: dict, cwd: str, progress: bool) -> None:
-    """Run one notebook with papermill (in this process or in a pool's worker)."""
+    """Run one notebook with papermill (in this process or in a pool's worker).
+
+    The kernel inherits this process's environment, with :data:`KERNEL_THREAD_VARIABLES`
+    set to 1 where they are not set.
+    """
     import papermill as pm
 
+    for name in KERNEL_THREAD_VARIABLES:
+        os.environ.setdefault(name, "1")
     pm.execute_notebook(
         source, target, parameters=parameters, cwd=cwd, kernel_name="python3", progress_bar=progress
     )

@@ -190,3 +190,23 @@ def test_jobs_below_one_are_refused(capsys):
     with pytest.raises(SystemExit):
         pipeline.main(["--jobs", "0"])
     assert "--jobs must be at least 1" in capsys.readouterr().err
+
+
+def test_kernels_get_one_thread_per_numerical_library_unless_told(monkeypatch):
+    """_execute sets OMP/OpenBLAS/MKL threads to 1 before papermill starts the kernel (which
+    inherits the environment), and leaves a value the caller set."""
+    import papermill
+
+    seen = {}
+
+    def fake_execute(*args, **kwargs):
+        seen.update(
+            {name: pipeline.os.environ.get(name) for name in pipeline.KERNEL_THREAD_VARIABLES}
+        )
+
+    monkeypatch.setattr(papermill, "execute_notebook", fake_execute)
+    for name in pipeline.KERNEL_THREAD_VARIABLES:
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("MKL_NUM_THREADS", "3")
+    pipeline._execute("in.ipynb", "out.ipynb", {}, ".", False)
+    assert seen == {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "3"}
