@@ -199,7 +199,7 @@ def test_kernels_get_one_thread_per_numerical_library_unless_told(monkeypatch):
 
     seen = {}
 
-    def fake_execute(*args, **kwargs):
+    def fake_execute(*_args, **_kwargs):
         seen.update(
             {name: pipeline.os.environ.get(name) for name in pipeline.KERNEL_THREAD_VARIABLES}
         )
