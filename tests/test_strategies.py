@@ -535,3 +535,31 @@ def test_ig_policy_kept_choices_equal_algorithm_1(labels, states):
         candidates[0] = True  # an identification always has a candidate
         got = policy.choose(Fixed(candidates), available, rng)
         assert got == choose_pose_ig(labels, candidates, available)
+
+
+@settings(max_examples=30, deadline=None)
+@given(
+    arrays(np.int8, (6, 5), elements=st.integers(0, 2)),
+    st.lists(arrays(bool, 6), min_size=1, max_size=10),
+)
+def test_eig_policy_kept_gains_equal_the_exact_gain_afresh(labels, masks):
+    """EIGPolicy on a label table keeps each belief's gains: asked again, in any order, it
+    gives the exact gain computed afresh, and a caller changing the returned array changes
+    nothing kept."""
+
+    class Uniform:
+        def __init__(self, mask):
+            self.mask = mask
+
+        def belief(self):
+            return self.mask / self.mask.sum()
+
+    policy = EIGPolicy.from_labels(labels)
+    for drawn in [*masks, *reversed(masks)]:
+        mask = drawn.copy()
+        mask[0] = True
+        got = policy.gains(Uniform(mask))
+        np.testing.assert_array_equal(
+            got, expected_information_gain_exact(mask / mask.sum(), labels)
+        )
+        got[:] = -1.0  # the caller's copy

@@ -117,6 +117,10 @@ class RandomPolicy(Memoryless):
         return int(rng.choice(actions)) if actions.size else None
 
 
+#: Most beliefs whose exact gains an :class:`EIGPolicy` on a label table keeps.
+_KEPT_BELIEFS = 1 << 15
+
+
 @dataclass
 class EIGPolicy:
     """The action with the largest expected information gain (optionally per unit cost).
@@ -140,6 +144,12 @@ class EIGPolicy:
     cost: Callable[[int | None, int], float] | None = None
     labels: np.ndarray | None = None
     last: int | None = field(default=None, init=False)
+    #: On a label table, the exact gains of each belief met, keyed by its bytes (an
+    #: elimination's beliefs are uniform over the few candidate sets it reaches), at most
+    #: ``_KEPT_BELIEFS`` of them.
+    _exact: dict[bytes, np.ndarray] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     _gain: InformationGain | None = field(default=None, init=False, repr=False)
     _costs: np.ndarray | None = field(default=None, init=False, repr=False)
@@ -175,7 +185,14 @@ class EIGPolicy:
     def gains(self, identifier: Identifier) -> np.ndarray:
         """Expected information gain (per unit cost) of every action."""
         if self.labels is not None:
-            gain = expected_information_gain_exact(identifier.belief(), self.labels)
+            belief = np.asarray(identifier.belief(), dtype=float)
+            key = belief.tobytes()
+            kept = self._exact.get(key)
+            if kept is None:
+                kept = expected_information_gain_exact(belief, self.labels)
+                if len(self._exact) < _KEPT_BELIEFS:
+                    self._exact[key] = kept
+            gain = kept.copy()
         else:
             assert self._gain is not None
             gain = self._gain(identifier.belief())
