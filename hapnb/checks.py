@@ -82,8 +82,15 @@ def check_count(name: str, value: object) -> int:
     return check_int(name, value, low=1)
 
 
+#: Integer types an index usually comes as (exactly these, not bool): checked without the
+#: abstract-number tests of :func:`check_index`.
+_PLAIN_INTEGERS = (int, np.int64, np.int32)
+
+
 def check_index(name: str, value: object, n: int, what: str = "") -> int:
     """An integer index in ``0 .. n - 1`` (of ``what``, e.g. "the table's rows")."""
+    if type(value) in _PLAIN_INTEGERS and 0 <= value < n:  # the loops' case, checked first
+        return int(value)
     of = f" ({what})" if what else ""
     if isinstance(value, bool | np.bool_) or not isinstance(value, numbers.Real):
         raise TypeError(

@@ -49,8 +49,9 @@ def log_normalised(log_p: np.ndarray, axis: int = -1) -> np.ndarray:
     The largest entry is taken out before exponentiating, so nothing overflows;
     ``-inf`` entries stay ``-inf``.
     """
-    top = np.max(log_p, axis=axis, keepdims=True)
-    return log_p - (top + np.log(np.sum(np.exp(log_p - top), axis=axis, keepdims=True)))
+    log_p = np.asarray(log_p)
+    top = log_p.max(axis=axis, keepdims=True)
+    return log_p - (top + np.log(np.exp(log_p - top).sum(axis=axis, keepdims=True)))
 
 
 @dataclass
@@ -117,17 +118,28 @@ class PosteriorStop:
         self.log_post = np.full(self.n_hypotheses, -np.log(self.n_hypotheses))
 
     def belief(self) -> np.ndarray:
-        """The posterior."""
+        """The posterior (a new array)."""
         return np.exp(self.log_post)
+
+    def _posterior(self) -> np.ndarray:
+        """The posterior, computed once per ``log_post`` (which every update replaces).
+
+        For the stopping rule's own reads (a loop step asks for it three times); not to be
+        changed by the caller.
+        """
+        if getattr(self, "_posterior_of", None) is not self.log_post:
+            self._posterior_value = np.exp(self.log_post)
+            self._posterior_of = self.log_post
+        return self._posterior_value
 
     def candidates(self) -> np.ndarray:
         """Hypotheses within a factor 1000 of the most probable."""
-        post = self.belief()
+        post = self._posterior()
         return post >= 1e-3 * post.max()
 
     def _group_mass(self) -> tuple[int, float]:
-        mass = np.bincount(self.groups, weights=self.belief())
-        top = int(np.argmax(mass))
+        mass = np.bincount(self.groups, weights=self._posterior())
+        top = int(mass.argmax())
         return top, float(mass[top])
 
     def finished(self) -> bool:
@@ -140,7 +152,7 @@ class PosteriorStop:
         if mass < self.confidence:
             return None
         members = np.flatnonzero(self.groups == group)
-        return int(members[np.argmax(self.belief()[members])])
+        return int(members[np.argmax(self._posterior()[members])])
 
 
 @dataclass

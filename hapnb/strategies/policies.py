@@ -85,7 +85,7 @@ class IGPolicy(Memoryless):
     """
 
     labels: np.ndarray
-    _chosen: dict[tuple[bytes, bytes], int | None] = field(
+    _chosen: dict[tuple[bytes, str, bytes], int | None] = field(
         default_factory=dict, init=False, repr=False, compare=False
     )
 
@@ -97,7 +97,7 @@ class IGPolicy(Memoryless):
     ) -> int | None:
         candidates = np.asarray(identifier.candidates())
         mask = np.asarray(available, dtype=bool)
-        key = (candidates.tobytes() + str(candidates.dtype).encode(), mask.tobytes())
+        key = (candidates.tobytes(), candidates.dtype.char, mask.tobytes())
         if key not in self._chosen:
             self._chosen[key] = choose_pose_ig(self.labels, candidates, mask)
         return self._chosen[key]
