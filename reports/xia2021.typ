@@ -192,8 +192,9 @@ masses; for the beam gripper, mapped to MuJoCo's contact time constant). The mea
 )
 Force over indentation grows with the stiffness up to that of the pad rubber and levels off above it, as
 springs in series do: on rigid bodies the pad is the compliant part. Three behaviours once listed here as
-gaps are now tests that pass in `tests/test_sim.py`: the stiffer of the two balls reads the higher peak pressure
-(`test_stiffer_object_reads_higher_pressure`), a round object's readings under rotation stay within the
+gaps are now tests that pass in `tests/test_sim.py`: the stiffer of the two balls presses no more pads, its contact
+patch being no wider (`test_stiffer_object_presses_no_more_pads`; it asked for the higher peak pressure before the
+hand closed at its driver's speed, which held only while the links' impact pressed both balls alike), a round object's readings under rotation stay within the
 dataset's sensor noise (`test_round_objects_read_alike_under_rotation`), and a box turned by up to 15° turns, on
 average, toward the fingers' alignment as they close (`test_free_box_turns_toward_the_fingers`).
 
