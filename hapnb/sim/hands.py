@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-__all__ = ["DEFAULT_MOTOR_SPEED", "REFLEX_SPOOL_DEG", "Finger", "Hand", "Link", "reflex_takktile"]
+__all__ = ["DEFAULT_MOTOR_SPEED", "Finger", "Hand", "Link", "reflex_takktile", "spool_travel_deg"]
 
 
 @dataclass(frozen=True)
@@ -291,9 +291,15 @@ class Hand:
 #: ``reflex/yaml/reflex_takktile.yaml``: ``default_motor_speed`` 3.0, ``max_motor_speed``
 #: 3.5), taken as the spool's closing speed (the spool turns 1:1 with the servo: assumed).
 DEFAULT_MOTOR_SPEED = 3.0
-#: The spool's closing ramp of :func:`reflex_takktile`, degrees: open at -25, every joint
-#: at its upper limit (proximal 120, distal 100) at 220.
-REFLEX_SPOOL_DEG = 245.0
+
+
+def spool_travel_deg(links: tuple[Link, ...], open_angle: float) -> float:
+    """Degrees of spool (summed joint angles) from open to every joint at its upper limit.
+
+    >>> spool_travel_deg(reflex_takktile().fingers[0].links, reflex_takktile().open_angle)
+    245.0
+    """
+    return open_angle + sum(link.range_deg[1] for link in links)
 
 
 def reflex_takktile() -> Hand:
@@ -326,7 +332,7 @@ def reflex_takktile() -> Hand:
 
     The fingers are driven by Dynamixel servos (the ReFlex driver is a wrapper on ROS's
     dynamixel controllers); the closing ramp of 245 degrees of spool (open at -25, all
-    joints at their limits at 220, :data:`REFLEX_SPOOL_DEG`) runs at the driver's default
+    joints at their limits at 220, :func:`spool_travel_deg`) runs at the driver's default
     motor speed, 3.0 rad/s (:data:`DEFAULT_MOTOR_SPEED`): 1.43 s. (Before 2026-12-17 it took
     0.75 s, 5.7 rad/s, about the no-load speed of an MX-28, 55 rpm; before that 0.25 s, at
     which the links struck the object at up to 1.3 m/s and the grasp ended where the rebound
@@ -345,6 +351,7 @@ def reflex_takktile() -> Hand:
     # distal link ends as far past the fingertip sensor as its tilted face begins before it
     # (an estimate: the documents give no tip).
     dist_frame = 8.0
+    open_angle = 25.0
     tip = (dist_frame + 37.5, 7.27, 30.0)
     prox = Link(
         68.0,
@@ -377,11 +384,11 @@ def reflex_takktile() -> Hand:
         thickness=12.0,
         pad_length=7.913,  # one sensor pitch (tf_geometry.yaml: 0.007913 between sensors)
         pad_thickness=2.0,
-        open_angle=25.0,
+        open_angle=open_angle,
         torque_limit=0.12,
         servo_gain=3.0,
         damping=0.002,
-        close_time=math.radians(REFLEX_SPOOL_DEG) / DEFAULT_MOTOR_SPEED,
+        close_time=math.radians(spool_travel_deg((prox, dist), open_angle)) / DEFAULT_MOTOR_SPEED,
         settle_time=1.5,  # the longest hold: most grasps settle well before (was 0.5 s)
         link_mass=0.03,
         skin_stiffness=1000.0,

@@ -27,7 +27,7 @@ import math
 
 import pandas as pd
 
-from .hands import DEFAULT_MOTOR_SPEED, Hand, reflex_takktile
+from .hands import DEFAULT_MOTOR_SPEED, Hand, reflex_takktile, spool_travel_deg
 from .scene import contact_stiffness
 
 __all__ = [
@@ -132,7 +132,7 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
 def _model_values(hand: Hand) -> dict[str, object]:
     f1, f2, f3 = hand.fingers
     prox, dist = f1.links
-    spool = sum(link.range_deg[1] for link in f1.links) + hand.open_angle
+    spool = spool_travel_deg(f1.links, hand.open_angle)
     return {
         "finger 1-2 axle spacing": abs(f1.base[2] - f2.base[2]),
         "thumb axle across from fingers 1-2": abs(f1.base[1] - f3.base[1]),
@@ -195,8 +195,7 @@ def at_paper_closing_speed(hand: Hand | None = None) -> Hand:
     comparison, for the physics checks at the paper's rate beside the model's.
     """
     hand = reflex_takktile() if hand is None else hand
-    f1 = hand.fingers[0]
-    spool = sum(link.range_deg[1] for link in f1.links) + hand.open_angle
+    spool = spool_travel_deg(hand.fingers[0].links, hand.open_angle)
     return dataclasses.replace(hand, close_time=math.radians(spool) / PAPER_CLOSING_SPEED)
 
 
