@@ -110,9 +110,13 @@ Before, it was set at an impedance of 0.99, a hundredth of the physical spring. 
 #steps.model.n_traces grasps of the rigid objects at 0°, 45°, 90° and 135° (notebook 04,
 `hapnb.sim.checks.step_depth_checks`), the links sink up to #r2(steps.model.deepest_rigid_mm) mm into a rigid object on
 the way (object #steps.model.deepest_object at #steps.model.deepest_angle_deg°; #steps.model.over_1mm grasps deeper than
-1 mm), against #r2(spring.step_deepest_rigid_mm) mm (#spring.step_over_1mm grasps) with the spring of before; at the
-paper's closing rate #r2(steps.at("paper closing speed").deepest_rigid_mm) mm
-(#steps.at("paper closing speed").over_1mm grasps)#if steps.at("paper closing speed").over_1mm == 0 [: at the paper's rate no
+1 mm), against #r2(spring.step_deepest_rigid_mm) mm (#spring.step_over_1mm grasps) with the spring of before. Beyond the
+pad's own compression (each contact's depth less its normal force over the pair's force per millimetre,
+`hapnb.sim.trace.GraspTrace`) they sink up to #r2(steps.model.deepest_excess_mm) mm (#steps.model.excess_over_1mm
+grasps over 1 mm)#if steps.model.deepest_excess_mm > 0.9 * steps.model.deepest_rigid_mm [: almost none of the deepest
+overlap is compression; the contact stops the link late]. At the
+paper's closing rate the deepest is #r2(steps.at("paper closing speed").deepest_rigid_mm) mm
+(#steps.at("paper closing speed").over_1mm grasps over 1 mm)#if steps.at("paper closing speed").over_1mm == 0 [: at the paper's rate no
 step of these grasps sinks a link over 1 mm into rigid material, at the driver's speed the model keeps some do]. Not met at
 the model's speed, and marked as such in the tests: the links still sink more than 1 mm into rigid objects in some grasps
 (a link closing at speed, stopped by the stiffest spring the step holds); a touching grasp presses fewer than one distal pad

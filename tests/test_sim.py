@@ -1203,6 +1203,49 @@ def test_the_step_depth_checks_report_the_deepest_trace():
     assert (out["deepest_object"], out["deepest_angle_deg"]) == (obj, angle)
     assert out["deepest_rigid_mm"] == pytest.approx(float(worst.object_depth_mm.max()))
     assert out["over_1mm"] == sum(t.object_depth_mm.max() > 1.0 for t in traces.values())
+    deepest = max(float(t.object_excess_mm.max()) for t in traces.values())
+    assert out["deepest_excess_mm"] == pytest.approx(deepest)
+    assert out["excess_over_1mm"] == sum(t.object_excess_mm.max() > 1.0 for t in traces.values())
+
+
+def test_a_settled_contact_is_all_compression_at_the_materials_stiffness():
+    # At rest a pad's overlap with a rigid object is its compression: the normal force over
+    # the pair's force per indentation, 1 MPa (the pad rubber; the object rigid) x 20 mm of
+    # pad width = 20 N/mm (hapnb.sim.scene.contact_stiffness). static_stiffness reads it
+    # back from MuJoCo's constraint rows, so what sinks in beyond it at the end is ~0.
+    import mujoco
+
+    from hapnb.sim.hand_names import get_hand
+    from hapnb.sim.trace import static_stiffness
+
+    traces = _reflex_traces()
+    for (obj, angle), trace in traces.items():
+        touching = trace.object_depth_mm[-1] > 0
+        # The last step is settled (the hold): nothing there beyond the compression.
+        assert not touching or trace.object_excess_mm[-1] <= 0.05, (obj, angle)
+    assert any(t.object_depth_mm[-1] > 0 for t in traces.values())
+    # And the stiffness read back is the material's, on the fingers resting on a glass bottle
+    # at the end of the same ramp and hold as trace_grasp's.
+    from hapnb.sim.scene import build_scene
+    from hapnb.sim.settling import _STATE
+    from hapnb.sim.simulate import _GraspSetup
+
+    cat, hand = load_catalogue("xia2021-objects"), get_hand("reflex-takktile")
+    scene = build_scene(cat, 1, hand)
+    data = mujoco.MjData(scene.model)
+    setup = _GraspSetup.of(scene, cat, data, np.zeros(1, int), np.zeros(1), np.zeros((1, 2)))
+    mujoco.mj_setState(scene.model, data, setup.state0, _STATE)
+    data.mocap_pos[scene.mocap_id] = setup.mocap_pos[0]
+    data.mocap_quat[scene.mocap_id] = setup.mocap_quat[0]
+    for target in setup.ctrl:
+        data.ctrl[scene.actuator_ids] = target
+        mujoco.mj_step(scene.model, data)
+    objects, links = set(scene.object_geoms.tolist()), set(scene.hand_geoms.tolist())
+    pairs = [set(data.contact.geom[c].tolist()) for c in range(data.ncon)]
+    on_object = [c for c, pair in enumerate(pairs) if pair & objects and pair & links]
+    assert on_object
+    for c in on_object:
+        assert static_stiffness(data, c) == pytest.approx(20_000.0, rel=0.01)
 
 
 def test_the_reflex_never_overlaps_itself_at_any_step():
@@ -1218,16 +1261,25 @@ def test_the_reflex_never_overlaps_itself_at_any_step():
     strict=True,
     reason="not met (issue 21): with the contacts' force per mm from the materials (20 N/mm "
     "for a rigid object on the pad, hapnb.sim.scene.material_contact) and their reference "
-    "spring as stiff as the 4 ms step holds, the links sink up to 1.89 mm into a rigid object "
-    "while they close at the driver's 3.0 rad/s (object 23, 135 degrees; 7 of 56 traces over "
-    "1 mm); 3.86 mm (object 5, 51 of 56) with the spring set at an impedance of 0.99 before, "
+    "spring as stiff as the 4 ms step holds, the links sink up to 1.86 mm beyond the pad's own "
+    "compression into a rigid object (1.89 mm in all: the contact pushes 0.6 N there, 0.03 mm "
+    "of compression, so the rest is the solver stopping the link late) while they close at the "
+    "driver's 3.0 rad/s (object 23, 135 degrees; 7 of 56 traces over 1 mm); 3.86 mm (object 5, 51 of 56) with the spring set at an impedance of 0.99 before, "
     "5.0 mm at 5.7 rad/s, 3.1 mm with the time constants; the settled state stays within 1 mm",
 )
 def test_the_reflex_stays_out_of_rigid_objects_at_every_step():
+    # Issue 21's measure: the penetration beyond the pad's own compression (each contact's
+    # depth less its normal force over the pair's 20 N/mm), at every step.
     traces = _reflex_traces()
-    (obj, angle), trace = max(traces.items(), key=lambda kv: kv[1].object_depth_mm.max())
-    worst = float(trace.object_depth_mm.max())
-    print(f"deepest into a rigid object at any step: {worst:.3f} mm (object {obj}, {angle} deg)")
+    (obj, angle), trace = max(traces.items(), key=lambda kv: kv[1].object_excess_mm.max())
+    worst = float(trace.object_excess_mm.max())
+    print(
+        f"deepest into a rigid object at any step, beyond the pad's compression: {worst:.3f} mm "
+        f"(object {obj}, {angle} deg; the whole overlap there "
+        f"{float(trace.object_depth_mm.max()):.3f} mm; "
+        f"{sum(t.object_excess_mm.max() > 1.0 for t in traces.values())} of {len(traces)} "
+        f"traces over 1 mm)"
+    )
     assert worst <= 1.0
 
 

@@ -137,8 +137,11 @@ def step_depth_checks(
     -------
     dict
         ``n_traces``; ``deepest_rigid_mm`` with its ``deepest_object`` and
-        ``deepest_angle_deg``; ``over_1mm`` (traces deeper than 1 mm); ``finger_overlap_mm``
-        and ``palm_overlap_mm`` (the deepest overlap of the hand with itself).
+        ``deepest_angle_deg``; ``over_1mm`` (traces deeper than 1 mm);
+        ``deepest_excess_mm`` and ``excess_over_1mm``, the same beyond the pad's own
+        compression (:attr:`hapnb.sim.trace.GraspTrace.object_excess_mm`);
+        ``finger_overlap_mm`` and ``palm_overlap_mm`` (the deepest overlap of the hand with
+        itself).
     """
     grasps = [(obj, a) for obj in rigid_objects(catalogue) for a in angles]
     depths = step_depths(catalogue, hand, grasps)
@@ -149,6 +152,8 @@ def step_depth_checks(
         "deepest_object": grasps[worst][0],
         "deepest_angle_deg": float(grasps[worst][1]),
         "over_1mm": int((depths["object_depth_mm"] > 1.0).sum()),
+        "deepest_excess_mm": float(depths["object_excess_mm"].max()),
+        "excess_over_1mm": int((depths["object_excess_mm"] > 1.0).sum()),
         "finger_overlap_mm": float(depths["finger_overlap_mm"].max()),
         "palm_overlap_mm": float(depths["palm_overlap_mm"].max()),
     }

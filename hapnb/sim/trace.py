@@ -26,7 +26,7 @@ from .scene import build_scene
 from .settling import _STATE
 from .simulate import _GraspSetup
 
-__all__ = ["GraspTrace", "step_depths", "trace_grasp"]
+__all__ = ["GraspTrace", "static_stiffness", "step_depths", "trace_grasp"]
 
 _MM = 1e-3
 
@@ -39,6 +39,11 @@ class GraspTrace:
     ----------
     object_depth_mm : ndarray of shape (n_step,)
         Deepest overlap of a hand geom with the object at each step (0 without contact).
+    object_excess_mm : ndarray of shape (n_step,)
+        Deepest overlap with the object beyond the pad's own compression at each step: each
+        contact's depth less its normal force over its force per indentation at rest
+        (MuJoCo's ``K d / R`` of its normal row: :func:`static_stiffness`); a contact the
+        solver does not hold counts whole.
     finger_depth_mm : ndarray of shape (n_step,)
         Deepest overlap between links of different fingers at each step.
     palm_depth_mm : ndarray of shape (n_step,) or None
@@ -47,8 +52,24 @@ class GraspTrace:
     """
 
     object_depth_mm: np.ndarray
+    object_excess_mm: np.ndarray
     finger_depth_mm: np.ndarray
     palm_depth_mm: np.ndarray | None = None
+
+
+def static_stiffness(data: mujoco.MjData, contact: int) -> float:
+    """A contact's force per indentation at rest, N/m: ``K d / R`` of its normal row.
+
+    MuJoCo's soft constraint at rest pushes with ``K d r / R`` at a violation r, K the
+    reference stiffness, d the impedance and R the regulariser (``efc_KBIP``, ``efc_R``).
+    A material contact (:func:`hapnb.sim.scene.material_contact`) sets it to the pair's
+    stiffness. NaN for a contact the solver does not hold.
+    """
+    row = int(data.contact.efc_address[contact])
+    if row < 0:
+        return float("nan")
+    k, _b, impedance, _p = data.efc_KBIP[row]
+    return float(k * impedance / data.efc_R[row])
 
 
 def trace_grasp(
@@ -92,6 +113,8 @@ def trace_grasp(
     is_palm[model.geom("palm").id] = True
     n_step = len(setup.ctrl)
     object_depth = np.zeros(n_step)
+    object_excess = np.zeros(n_step)
+    wrench = np.zeros(6)
     finger_depth = np.zeros(n_step)
     palm_depth = np.zeros(n_step)
     for t in range(n_step):
@@ -107,12 +130,18 @@ def trace_grasp(
         between = (finger_of[a] >= 0) & (finger_of[b] >= 0) & (finger_of[a] != finger_of[b])
         if on_object.any():
             object_depth[t] = max(float(depth[on_object].max()), 0.0)
+            for c in np.flatnonzero(on_object & (depth > 0.0)):
+                mujoco.mj_contactForce(model, data, int(c), wrench)
+                stiffness = static_stiffness(data, int(c))
+                compression = wrench[0] / stiffness / _MM if stiffness > 0.0 else 0.0
+                object_excess[t] = max(object_excess[t], float(depth[c]) - compression)
         if between.any():
             finger_depth[t] = max(float(depth[between].max()), 0.0)
         on_palm = (is_palm[a] & (finger_of[b] >= 0)) | (is_palm[b] & (finger_of[a] >= 0))
         if on_palm.any():
             palm_depth[t] = max(float(depth[on_palm].max()), 0.0)
-    return GraspTrace(object_depth, finger_depth, palm_depth if the_hand.palm_collision else None)
+    palm = palm_depth if the_hand.palm_collision else None
+    return GraspTrace(object_depth, object_excess, finger_depth, palm)
 
 
 def step_depths(
@@ -131,7 +160,8 @@ def step_depths(
     -------
     DataFrame
         ``object``, ``angle_deg``, ``object_depth_mm`` (with the object),
-        ``finger_overlap_mm`` (between fingers) and ``palm_overlap_mm`` (a link in the palm;
+        ``object_excess_mm`` (with the object, beyond the pad's own compression: see
+        :class:`GraspTrace`), ``finger_overlap_mm`` (between fingers) and ``palm_overlap_mm`` (a link in the palm;
         NaN for a hand without ``palm_collision``).
 
     Notes
@@ -155,6 +185,7 @@ def step_depths(
                 "object": obj,
                 "angle_deg": float(angle),
                 "object_depth_mm": float(trace.object_depth_mm.max()),
+                "object_excess_mm": float(trace.object_excess_mm.max()),
                 "finger_overlap_mm": float(trace.finger_depth_mm.max()),
                 "palm_overlap_mm": float(palm.max()) if palm is not None else float("nan"),
             }
