@@ -88,6 +88,8 @@ SOLIMP = (0.95, 0.99, 0.0005, 0.5, 2.0)
 #: traces (a physics check, no accuracy looked at): the deepest 3.86, 1.89 and 1.43 mm; 0.9
 #: because it is MuJoCo's default and a lower impedance lets held objects creep more.
 MATERIAL_IMPEDANCE = 0.9
+#: The largest impedance MuJoCo keeps (``mjMAXIMP``; larger values are clamped to it).
+MAX_IMPEDANCE = 0.9999
 #: solimp of a material contact less its impedance (width 0.5 mm, midpoint 0.5, power 2).
 _MATERIAL_SOLIMP_TAIL = (0.0005, 0.5, 2.0)
 
@@ -204,6 +206,14 @@ def material_contact(
     >>> (k, b), imp = material_contact(20000.0, 100.0)  # 2e5 clipped to 1 / 0.008^2
     >>> round(-k, 3), round(imp[0], 5)  # d = 1 - 15625 / 2e6
     (15625.0, 0.99219)
+
+    A pair so stiff for its weight that d would pass MuJoCo's bound (1 - 15625 / 1e9) is
+    refused rather than clamped:
+
+    >>> material_contact(1e7, 100.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: a material contact of 1e+07 N/m on a pair of inverse weight 100 1/kg needs an impedance of 0.999984, above MuJoCo's 0.9999: at a 4 ms step no contact spring can hold it; use a softer material or pad, heavier links, or a shorter step
     """
     if not (stiffness > 0.0 and inverse_weight > 0.0):
         raise ValueError(
@@ -213,6 +223,15 @@ def material_contact(
     physical = stiffness * inverse_weight
     k = min(physical * (1.0 - MATERIAL_IMPEDANCE), 1.0 / (T_RIGID * T_RIGID))
     d = 1.0 - k / physical
+    if d > MAX_IMPEDANCE:
+        # MuJoCo would clamp d to its bound, and the force per indentation would fall below
+        # the material's without a word.
+        raise ValueError(
+            f"a material contact of {stiffness:g} N/m on a pair of inverse weight "
+            f"{inverse_weight:g} 1/kg needs an impedance of {d:.6f}, above MuJoCo's "
+            f"{MAX_IMPEDANCE}: at a {DT * 1e3:g} ms step no contact spring can hold it; use a "
+            f"softer material or pad, heavier links, or a shorter step"
+        )
     return (-k, -2.0 * math.sqrt(k)), (d, d, *_MATERIAL_SOLIMP_TAIL)
 
 
