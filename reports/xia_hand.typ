@@ -82,7 +82,12 @@ driver's overload threshold implies. At it (notebook 04, `hapnb.sim.reflex.at_dr
 #driver_chk.n_grasps noise-free grasps, the links sink up to #r2(driver_chk.deepest_rigid_mm) mm into rigid objects
 (#r2(model_chk.deepest_rigid_mm) mm at the model's limit) and push #pct(driver_chk.moved_share) of the objects
 (#pct(model_chk.moved_share)), by #r2(driver_chk.mean_shift_mm) mm on average: the contacts from the pads' rubber
-cannot carry that force, so the limit stays a deviation, its documented value beside the model's in the table. The palm and the fingers are solid to each other (`Hand.palm_collision`,
+cannot carry that force, so the limit stays a deviation, its documented value beside the model's in the table.
+Where the maker's documents are silent (its URDF gives no mass, damping or joint limit), the table sets the figures of
+a published Gazebo model of the hand (`axkoenig/reflex_stack`) beside the model's estimates: link masses, joint
+damping and the distal flexure. They are listed, not adopted: that model drives each joint by its own position
+controller, where this one pulls one tendon over both joints, and its joint damping alone would take more than the
+model's force limit at the driver's closing speed. The palm and the fingers are solid to each other (`Hand.palm_collision`,
 `Hand.finger_collision`): a grasp of air ends with the fingers on each other or on the palm.
 
 The two balls are spheres of the catalogue's diameter (the rules of tennis give the ball's range), no longer

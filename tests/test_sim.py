@@ -911,7 +911,25 @@ def test_the_reflex_constants_table_by_hand():
     # The pad rubber's 1 MPa over the 20 mm finger: 20 N/mm, an estimate.
     assert float(table.loc["contact force per mm on a rigid object", "model"]) == 20.0
     assert table.loc["contact force per mm on a rigid object", "status"] == "estimate"
-    assert set(table["status"]) <= {"from the documents", "estimate", "differs"}
+    # The published Gazebo model's figures (axkoenig/reflex_stack, reflex.urdf.xacro), by
+    # hand: 25 + 15 g proximal, 20 + 20 + 10 g distal; the flexure two joints of pi/6 each.
+    stack = {
+        "proximal link mass, with its pad": 40.0,
+        "distal link mass, with its pad and flexure": 50.0,
+        "distal flexure range": 60.0,
+        "proximal joint damping": 0.1,
+    }
+    for quantity, value in stack.items():
+        assert float(table.loc[quantity, "document"]) == pytest.approx(value)
+        assert table.loc[quantity, "source"].startswith("published model, axkoenig/reflex_stack")
+        assert table.loc[quantity, "status"] == "estimate; a published model differs"
+    assert set(table["status"]) <= {
+        "from the documents",
+        "estimate",
+        "differs",
+        "as a published model",
+        "estimate; a published model differs",
+    }
 
 
 def test_the_reflex_sensors_stand_where_the_makers_file_puts_them():

@@ -382,8 +382,8 @@ def reflex_takktile() -> Hand:
     dist = Link(
         tip[0] + face_run,
         tuple(dist_frame + x for x in (11.4, 19.31, 27.23, 37.5)),
-        0.1,
-        (-10.0, 100.0),
+        0.1,  # flexure stiffness, N m/rad: an estimate (hapnb.sim.reflex.DOCUMENTED)
+        (-10.0, 100.0),  # an estimate (a published model: 0 to 60, DOCUMENTED)
         "distal",
         pad_surface=12.9,
         offset=2.5,
@@ -404,10 +404,10 @@ def reflex_takktile() -> Hand:
         open_angle=open_angle,
         torque_limit=0.12,
         servo_gain=3.0,
-        damping=0.002,
+        damping=0.002,  # estimate (axkoenig/reflex_stack: 0.1, hapnb.sim.reflex.DOCUMENTED)
         close_time=closing_time((prox, dist), open_angle, DEFAULT_MOTOR_SPEED),
         settle_time=1.5,  # the longest hold: most grasps settle well before (was 0.5 s)
-        link_mass=0.03,
+        link_mass=0.03,  # estimate (axkoenig/reflex_stack: 40 g proximal, 50 g distal)
         skin_stiffness=1000.0,
         sensor_kind="takktile",
         encoders=True,

@@ -14,7 +14,17 @@ values are the ones below, each with the file or datasheet it comes from:
   ``max_motor_speed`` 3.5, ``overload_threshold`` 350);
 * the Dynamixel MX-28 (ROBOTIS e-manual): stall torque 2.5 N m at 12 V, no-load speed
   55 rev/min; a load reading counts in 1/1023 of the stall torque
-  (``DXL_MX28_TORQUE_TO_RATIO``).
+  (``DXL_MX28_TORQUE_TO_RATIO``);
+* where the maker's documents are silent (its URDF's joints are continuous, with no mass,
+  damping or limit), the published Gazebo model of the hand, ``axkoenig/reflex_stack``
+  (``reflex_simulator/description/urdf/reflex/reflex.urdf.xacro``, whose masses are
+  "rough approximations" to a hand measured at about 0.9 kg, and
+  ``reflex_simulator/finger_controller``): its figures stand beside the model's estimates
+  as a published model's, not the maker's. That model drives each joint by its own
+  position controller (the distal flexure as two joints of 0 to 30 degrees, each held at
+  0.2 x the proximal angle by a 5 N m/rad P gain), where this one pulls one tendon over
+  both joints; its damping of 0.1 N m s/rad would take 0.3 N m at the driver's 3 rad/s,
+  above this model's force limit, so its figures are listed, not adopted.
 
 The force limit the driver implies, 350 / 1023 x 2.5 N m = 0.86 N m, assumes the spool
 coordinate turns 1:1 with the motor (the TakkTile driver's yaml gives no gear ratio).
@@ -43,6 +53,8 @@ _URDF = "reflex-ros-pkg: reflex_visualizer/urdf/full_reflex_model.urdf.xacro"
 _TF = "reflex-ros-pkg: reflex/yaml/tf_geometry.yaml"
 _DRIVER = "reflex-ros-pkg: reflex/yaml/reflex_takktile.yaml"
 _MX28 = "ROBOTIS e-manual, Dynamixel MX-28"
+#: The published Gazebo model of the hand (a published model's figures, not the maker's).
+_STACK = "published model, axkoenig/reflex_stack"
 
 #: Stall torque of the MX-28 at 12 V, N m (ROBOTIS e-manual).
 MX28_STALL_TORQUE = 2.5
@@ -119,7 +131,36 @@ DOCUMENTED: dict[str, tuple[str, object, str]] = {
     "finger width": ("mm", None, "estimate (the maker's drawings, roughly)"),
     "link core thickness": ("mm", None, "estimate"),
     "distal link length": ("mm", None, "estimate (the maker's drawings, roughly)"),
-    "distal flexure stiffness": ("N m/rad", None, "estimate"),
+    "distal flexure stiffness": (
+        "N m/rad",
+        2.5,
+        _STACK
+        + ": finger_controller.cpp, reflex_control.yaml (two flexure joints in series, each"
+        + " a 5 N m/rad P controller holding 0.2 x the proximal angle: a coupling, not a"
+        + " passive spring)",
+    ),
+    "distal flexure range": (
+        "degrees",
+        60.0,
+        _STACK + ": reflex.urdf.xacro (two flexure joints, each 0 to pi/6)",
+    ),
+    "proximal link mass, with its pad": (
+        "g",
+        40.0,
+        _STACK + ": reflex.urdf.xacro (proximal_link_mass 0.025 + proximal_pad_mass 0.015)",
+    ),
+    "distal link mass, with its pad and flexure": (
+        "g",
+        50.0,
+        _STACK
+        + ": reflex.urdf.xacro"
+        + " (flex_link_mass 0.02 + distal_link_mass 0.02 + distal_pad_mass 0.01)",
+    ),
+    "proximal joint damping": (
+        "N m s/rad",
+        0.1,
+        _STACK + ": reflex.urdf.xacro (proximal_joints_damping; the flexure's half of it)",
+    ),
     "pad rubber stiffness": ("kPa", None, "estimate"),
     "contact force per mm on a rigid object": (
         "N/mm",
@@ -152,6 +193,10 @@ def _model_values(hand: Hand) -> dict[str, object]:
         "link core thickness": hand.thickness,
         "distal link length": dist.length,
         "distal flexure stiffness": dist.stiffness,
+        "distal flexure range": dist.range_deg[1],
+        "proximal link mass, with its pad": hand.link_mass * 1000.0,
+        "distal link mass, with its pad and flexure": hand.link_mass * 1000.0,
+        "proximal joint damping": hand.damping,
         "pad rubber stiffness": hand.skin_stiffness,
         "contact force per mm on a rigid object": (
             contact_stiffness(math.inf, hand.skin_stiffness, hand.width) / 1000.0
@@ -213,7 +258,8 @@ def reflex_constants(hand: Hand | None = None) -> pd.DataFrame:
         ``quantity``, ``unit``, ``model`` and ``document`` (values as text; ``document``
         empty where the documents are silent), ``source``, and ``status``: ``"from the
         documents"`` (within 2 %), ``"estimate"`` (the documents are silent) or
-        ``"differs"``.
+        ``"differs"``; for a figure of the published model only (the maker's documents
+        silent), ``"as a published model"`` or ``"estimate; a published model differs"``.
 
     Examples
     --------
@@ -222,6 +268,8 @@ def reflex_constants(hand: Hand | None = None) -> pd.DataFrame:
     'from the documents'
     >>> table.loc["force limit (spool)", "document"]
     '0.8553'
+    >>> table.loc["proximal link mass, with its pad", ["model", "document", "status"]].tolist()
+    ['30', '40', 'estimate; a published model differs']
     """
     hand = reflex_takktile() if hand is None else hand
     model = _model_values(hand)
@@ -230,6 +278,9 @@ def reflex_constants(hand: Hand | None = None) -> pd.DataFrame:
         value = model[quantity]
         if document is None:
             status = "estimate"
+        elif source.startswith(_STACK):
+            agrees = _agrees(value, document)
+            status = "as a published model" if agrees else "estimate; a published model differs"
         else:
             status = "from the documents" if _agrees(value, document) else "differs"
         rows.append(
