@@ -88,7 +88,7 @@ class NotebookRun:
         required.
     minutes : float
         About how long the full run takes with the simulation cache (measured on
-        2 cores). Used only to start the longest of the ready notebooks first when
+        2 cores, two notebooks at a time: 2026-12-17's warm reproduce). Used only to start the longest of the ready notebooks first when
         several run at once; no result depends on it.
     """
 
@@ -135,7 +135,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/sim_material_response.csv",
             "results/xia_object_dimensions.csv",
         ),
-        minutes=0.25,
+        minutes=0.3,
     ),
     NotebookRun(
         "05-scenario2-uncertainty.ipynb",
@@ -151,7 +151,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/scenario1_fresh_accuracy.csv",
             "results/xia_hand_constants.csv",
         ),
-        minutes=1.0,
+        minutes=0.3,
     ),
     NotebookRun(
         "06-your-own-data.ipynb",
@@ -181,7 +181,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/beams_table2_summary.json",
             "results/beams_case_studies.json",
         ),
-        minutes=0.35,
+        minutes=0.5,
     ),
     NotebookRun(
         "08-comparison-objects.ipynb",
@@ -208,7 +208,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/planning_vs_eig_objects.json",
             "results/comparison_objects_summary.json",
         ),
-        minutes=2.8,
+        minutes=1.75,
     ),
     NotebookRun(
         "09-comparison-beams.ipynb",
@@ -233,14 +233,14 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/readings_beams.json",
             "results/planning_vs_eig_beams.json",
         ),
-        minutes=1.7,
+        minutes=1.5,
     ),
     NotebookRun(
         "10-policies-vs-optimum.ipynb",
         {},
         {"n_random_tables": 3, "n_jobs": 1},
         outputs=("results/policies_vs_optimum.csv",),
-        minutes=1.0,
+        minutes=1.45,
     ),
 )
 
