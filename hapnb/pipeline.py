@@ -88,8 +88,9 @@ class NotebookRun:
         required.
     minutes : float
         About how long the full run takes with the simulation cache (measured on
-        2 cores, two notebooks at a time: 2026-12-17's warm reproduce). Used only to start the longest of the ready notebooks first when
-        several run at once; no result depends on it.
+        2 cores, two notebooks at a time: the warm reproduce of 2026-12-17). Used only
+        to start the longest of the ready notebooks first when several run at once; no
+        result depends on it.
     """
 
     name: str
