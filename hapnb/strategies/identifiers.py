@@ -112,6 +112,10 @@ class PosteriorStop:
     groups: np.ndarray | None
     confidence: float
     n_hypotheses: int
+    #: The ``log_post`` array the kept posterior was computed from, and that posterior
+    #: (:meth:`_posterior`); class defaults until the first read, set per instance after.
+    _posterior_of: np.ndarray | None = None
+    _posterior_value: np.ndarray | None = None
 
     def reset(self) -> None:
         """Forget every measurement: a uniform prior."""
@@ -127,7 +131,7 @@ class PosteriorStop:
         For the stopping rule's own reads (a loop step asks for it three times); not to be
         changed by the caller.
         """
-        if getattr(self, "_posterior_of", None) is not self.log_post:
+        if self._posterior_of is not self.log_post or self._posterior_value is None:
             self._posterior_value = np.exp(self.log_post)
             self._posterior_of = self.log_post
         return self._posterior_value
