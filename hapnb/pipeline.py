@@ -133,6 +133,7 @@ NOTEBOOKS: tuple[NotebookRun, ...] = (
             "results/sim_summary.json",
             "results/sim_physics_checks.json",
             "results/sim_step_depths.json",
+            "results/sim_box_turns.json",
             "results/sim_material_response.csv",
             "results/xia_object_dimensions.csv",
         ),

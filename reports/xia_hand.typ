@@ -11,6 +11,7 @@
 #let driver_chk = checks.at("xia2021-objects, driver force limit")
 #let paper_chk = checks.at("xia2021-objects, paper closing speed")
 #let steps = json("results/sim_step_depths.json")
+#let turns = json("results/sim_box_turns.json")
 #let spring = toml("xia_hand_before.toml").xia2021_reference_spring
 #let before = toml("xia_hand_before.toml").xia2021
 #let solid = toml("xia_hand_before.toml").xia2021_solid
@@ -83,7 +84,13 @@ driver's overload threshold implies. At it (notebook 04, `hapnb.sim.reflex.at_dr
 (#r2(model_chk.deepest_rigid_mm) mm at the model's limit) and push #pct(driver_chk.moved_share) of the objects
 (#pct(model_chk.moved_share)), by #r2(driver_chk.mean_shift_mm) mm on average: the contacts from the pads' rubber
 cannot carry that force, so the limit stays a deviation, its documented value beside the model's in the table.
-Where the maker's documents are silent (its URDF gives no mass, damping or joint limit), the table sets the figures of
+At it, too, a touching grasp presses #r2(driver_chk.distal_pressed_touching) distal pads
+(#r2(model_chk.distal_pressed_touching) at the model's limit), and the four boxes grasped
+#calc.round(turns.model.offset_deg)° off their faces turn #r2(turns.at("driver force limit").mean_turn_deg)° towards the
+fingers on average (#r2(turns.model.mean_turn_deg)°; #r2(turns.at("paper closing speed").mean_turn_deg)° at the paper's
+closing rate; `hapnb.sim.checks.box_turn_checks`)#if (driver_chk.distal_pressed_touching >= 1 and turns.at("driver force limit").mean_turn_deg >= turns.model.offset_deg / 2) [: the wrap and the squaring-up the tests ask for
+(at least one distal pad, and half the offset) come with the documented force, and what keeps that force a deviation is
+the pads' contact, not the hand's shape]. Where the maker's documents are silent (its URDF gives no mass, damping or joint limit), the table sets the figures of
 a published Gazebo model of the hand (`axkoenig/reflex_stack`) beside the model's estimates: link masses, joint
 damping and the distal flexure. They are listed, not adopted: that model drives each joint by its own position
 controller, where this one pulls one tendon over both joints, and its joint damping alone would take more than the

@@ -274,37 +274,66 @@ def test_touching_grasps_press_pads_on_both_links(xia):
     assert out["distal_pressed_touching"] >= 1.0
 
 
-def _box_turns(offset_deg: float) -> np.ndarray:
-    from hapnb.sim.hand_names import get_hand
-    from hapnb.sim.simulate import settle_grasps
+def test_the_distal_links_wrap_at_the_drivers_force_limit():
+    # At the driver's force limit (0.86 N m) a touching grasp presses pads on both links:
+    # with the model's 0.12 N m the distal links seldom reach the object (the xfail above).
+    from hapnb.sim.checks import physics_checks
+    from hapnb.sim.reflex import at_driver_force_limit
 
-    cat, hand = load_catalogue("xia2021-objects"), get_hand("reflex-takktile")
-    turns = []
-    for obj in (5, 6, 13, 14):  # the flat-sided boxes (spray bottle, cuboid can, Oral-B)
-        poses = [cat.pose(p) for p in (1, 2, 3, 4)]
-        angles = np.array([p.angle for p in poses]) + offset_deg
-        heights = np.array([p.height_index for p in poses])
-        out = settle_grasps(cat, hand, obj, heights, angles, np.zeros((len(poses), 2)))
-        # The hand turns by -(angle + offset); the box turning by -offset squares it up.
-        turns.append(-np.sign(offset_deg) * out.object_yaw_deg)
-    return np.concatenate(turns)
+    exact, diag = simulate_grasps("xia2021-objects", at_driver_force_limit(), with_diagnostics=True)
+    out = physics_checks(exact, diag, "xia2021-objects")
+    print(
+        f"at the driver's force limit, {out['touching_grasps']} touching grasps: "
+        f"{out['pressed_touching']:.2f} of {out['n_tactile']} pads pressed, "
+        f"{out['distal_pressed_touching']:.2f} distal; settled {out['deepest_rigid_mm']:.2f} mm "
+        f"into rigid objects, {out['moved_share']:.0%} of the objects pushed"
+    )
+    assert out["distal_pressed_touching"] >= 1.0
+
+
+def _print_box_turns(label: str, out: dict) -> None:
+    print(
+        f"boxes at +-{out['offset_deg']:g} degrees, {label}: mean turn towards the fingers "
+        f"{out['mean_turn_deg']:.2f} degrees ({out['share_of_offset']:.0%} of the offset; "
+        f"range {out['min_turn_deg']:.1f} to {out['max_turn_deg']:.1f}, {out['n_grasps']} grasps)"
+    )
 
 
 @pytest.mark.xfail(
     strict=True,
     reason="not met (issue 21): boxes grasped 15 degrees off their faces turn 1.49 degrees "
     "towards the fingers on average (10 % of the offset; 1.69 with the contacts' impedance at "
-    "0.99, 2.1 degrees at 5.7 rad/s, 2.7 before the hand was built from its documents)",
+    "0.99, 2.1 degrees at 5.7 rad/s, 2.7 before the hand was built from its documents); at the "
+    "driver's force limit they do (the next test), which the model does not keep",
 )
 def test_boxes_off_by_15_degrees_square_up_towards_the_fingers():
     # A box grasped 15 degrees off its faces (either way) is turned by the closing fingers
     # towards their alignment: on average by at least half the offset.
-    turns = np.concatenate([_box_turns(15.0), _box_turns(-15.0)])
-    print(
-        f"boxes at +-15 degrees: mean turn towards the fingers {turns.mean():.2f} degrees "
-        f"({turns.mean() / 15.0:.0%} of the offset; range {turns.min():.1f} to {turns.max():.1f})"
-    )
-    assert turns.mean() >= 7.5
+    from hapnb.sim.checks import box_turn_checks
+
+    out = box_turn_checks("reflex-takktile", 15.0)
+    _print_box_turns("the model", out)
+    assert out["n_grasps"] == 32
+    assert out["mean_turn_deg"] >= 7.5
+
+
+def test_boxes_square_up_at_the_drivers_force_limit():
+    # The same grasps at the force limit the driver's overload threshold implies (0.86 N m,
+    # hapnb.sim.reflex.at_driver_force_limit): the fingers turn the boxes by at least half
+    # the offset. What the model's 0.12 N m misses is force, not the hand's shape.
+    from hapnb.sim.checks import box_turn_checks
+    from hapnb.sim.reflex import at_driver_force_limit
+
+    out = box_turn_checks(at_driver_force_limit(), 15.0)
+    _print_box_turns("at the driver's force limit", out)
+    assert out["mean_turn_deg"] >= 7.5
+
+
+def test_box_turns_refuse_a_zero_offset():
+    from hapnb.sim.checks import box_turns
+
+    with pytest.raises(ValueError, match="offset_deg"):
+        box_turns("reflex-takktile", 0.0)
 
 
 def test_free_box_turns_toward_the_fingers():

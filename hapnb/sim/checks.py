@@ -4,17 +4,22 @@ from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from hapnb.io.schema import sensor_columns_of
 
 from .catalogue import Catalogue, load_catalogue
-from .simulate import STOPS
+from .hand_names import get_hand
+from .simulate import STOPS, settle_grasps
 from .trace import step_depths
 
 __all__ = [
+    "BOXES",
     "RIGID_KPA",
     "TRACED_ANGLES",
+    "box_turn_checks",
+    "box_turns",
     "material_response",
     "physics_checks",
     "rigid_objects",
@@ -30,6 +35,56 @@ MOVED_DEG = 2.0
 #: Approach angles (degrees) at which :func:`step_depth_checks` steps each rigid object: the
 #: paper's first two and the diagonals between them, where a box meets the fingers on a corner.
 TRACED_ANGLES = (0.0, 45.0, 90.0, 135.0)
+#: The flat-sided boxes of ``xia2021-objects`` (spray bottle, cuboid can, the two Oral-B
+#: bottles): a box grasped off its faces should be turned by the closing fingers.
+BOXES = (5, 6, 13, 14)
+
+
+def box_turns(
+    hand: Any, offset_deg: float, catalogue: str | Catalogue = "xia2021-objects"
+) -> np.ndarray:
+    """How far each box turns towards the fingers when grasped ``offset_deg`` off its faces.
+
+    Each of :data:`BOXES` at the four poses of height 1, noise-free, with the hand turned
+    by ``offset_deg`` more than the pose says. The hand turns by ``-(angle + offset)``, so a
+    box turning by ``-offset`` squares up with the fingers: the turn towards them is
+    ``-sign(offset) x`` the box's yaw, degrees (``offset_deg`` its full size).
+
+    Returns
+    -------
+    ndarray of shape (len(BOXES) x 4,)
+    """
+    if not (np.isfinite(offset_deg) and offset_deg != 0.0):
+        raise ValueError(f"offset_deg must be a finite, non-zero angle; got {offset_deg!r}")
+    cat, the_hand = load_catalogue(catalogue), get_hand(hand)
+    poses = [cat.pose(p) for p in (1, 2, 3, 4)]
+    angles = np.array([p.angle for p in poses]) + offset_deg
+    heights = np.array([p.height_index for p in poses])
+    turns = []
+    for obj in BOXES:
+        out = settle_grasps(cat, the_hand, obj, heights, angles, np.zeros((len(poses), 2)))
+        turns.append(-np.sign(offset_deg) * out.object_yaw_deg)
+    return np.concatenate(turns)
+
+
+def box_turn_checks(hand: Any, offset_deg: float = 15.0) -> dict[str, float]:
+    """:func:`box_turns` at ``+offset_deg`` and ``-offset_deg``, summarised.
+
+    Returns
+    -------
+    dict
+        ``offset_deg``, ``n_grasps``, ``mean_turn_deg`` (towards the fingers), its
+        ``share_of_offset``, and ``min_turn_deg`` and ``max_turn_deg``.
+    """
+    turns = np.concatenate([box_turns(hand, offset_deg), box_turns(hand, -offset_deg)])
+    return {
+        "offset_deg": float(abs(offset_deg)),
+        "n_grasps": int(turns.size),
+        "mean_turn_deg": float(turns.mean()),
+        "share_of_offset": float(turns.mean() / abs(offset_deg)),
+        "min_turn_deg": float(turns.min()),
+        "max_turn_deg": float(turns.max()),
+    }
 
 
 def _material_of_rows(frame: pd.DataFrame, catalogue: Catalogue) -> pd.DataFrame:

@@ -355,8 +355,12 @@ def reflex_takktile() -> Hand:
     which the links struck the object at up to 1.3 m/s and the grasp ended where the rebound
     left it.) The force limit stays 0.12 N m, not the 0.86 N m the driver's overload
     threshold implies (:func:`hapnb.sim.reflex.reflex_constants`): at that force the
-    material contacts let the links sink up to 11 mm into rigid objects (notebook 04 runs the
-    physics checks at both limits: ``sim_physics_checks.json``), so it is a deviation.
+    links settle up to 2.9 mm deep in rigid objects and push three objects in four by 12 mm
+    on average (11 mm deep before the contacts' reference spring came from the materials),
+    so it is a deviation. It is also the force at which the distal links wrap (8.6 distal
+    pads per touching grasp, against 0.8) and boxes grasped 15 degrees off their faces
+    square up (10.5 degrees, against 1.5): notebook 04 runs the checks at both limits
+    (``sim_physics_checks.json``, ``sim_box_turns.json``).
     """
     # reflex-ros-pkg reflex/yaml/tf_geometry.yaml: proximal_sensors origin_x and origin_z
     # (the pad surface), distal origin [0.068, 0, 0.0025] (the distal flexure's centre, 68 mm
