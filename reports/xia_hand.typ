@@ -82,8 +82,11 @@ up to #r2(paper_chk.deepest_rigid_mm) mm into rigid objects (#r2(model_chk.deepe
 driver's overload threshold implies. At it (notebook 04, `hapnb.sim.reflex.at_driver_force_limit`), over the
 #driver_chk.n_grasps noise-free grasps, the links sink up to #r2(driver_chk.deepest_rigid_mm) mm into rigid objects
 (#r2(model_chk.deepest_rigid_mm) mm at the model's limit) and push #pct(driver_chk.moved_share) of the objects
-(#pct(model_chk.moved_share)), by #r2(driver_chk.mean_shift_mm) mm on average: the contacts from the pads' rubber
-cannot carry that force, so the limit stays a deviation, its documented value beside the model's in the table.
+(#pct(model_chk.moved_share)), by #r2(driver_chk.mean_shift_mm) mm on average, and stepped one step at a time they
+sink up to #r2(steps.at("driver force limit").deepest_excess_mm) mm beyond the pads' own compression on the way
+(#steps.at("driver force limit").excess_over_1mm of #steps.at("driver force limit").n_traces traces over 1 mm): the
+contacts from the pads' rubber cannot carry that force, so the limit stays a deviation, its documented value beside
+the model's in the table.
 At it, too, a touching grasp presses #r2(driver_chk.distal_pressed_touching) distal pads
 (#r2(model_chk.distal_pressed_touching) at the model's limit), and the four boxes grasped
 #calc.round(turns.model.offset_deg)° off their faces turn #r2(turns.at("driver force limit").mean_turn_deg)° towards the
