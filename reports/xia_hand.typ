@@ -137,7 +137,9 @@ the model's speed, and marked as such in the tests: the links still sink more th
 (a link closing at speed, stopped by the stiffest spring the step holds); a touching grasp presses fewer than one distal pad
 on average; boxes grasped off their faces turn little towards the fingers.
 
-#text(size: 8pt)[#table(columns: 5, align: (left, left, left, left, left),
+// The source column gets the room (the rows stay short), and no row is split across pages.
+#text(size: 8pt)[#set table.cell(breakable: false)
+#table(columns: (1.2fr, 1fr, 1fr, 0.9fr, 2.3fr), align: (left, left, left, left, left),
   table.header([quantity (unit)], [model], [documents], [status], [source]),
   ..hand.map(r => ([#r.quantity (#r.unit)], [#r.model], [#r.document], [#r.status], [#r.source])).flatten(),
 )]
