@@ -134,3 +134,14 @@ def test_scenario2_starting_at_a_fixed_pose_by_hand():
     assert from_2["mean_grasps"].tolist() == [2.0, 1.0, 2.0]
     with pytest.raises(ValueError, match=r"start_pose 3 is not one of the poses \[1, 2\]"):
         scenario2_tables(_describer(), bank, 5, np.random.default_rng(0), start_pose=3)
+
+
+def test_the_prediction_spread_refuses_an_unknown_force_limit_before_any_work(tmp_path):
+    from hapnb.objects.prediction_spread import main, prediction_spread
+    from hapnb.paths import ProjectPaths
+
+    with pytest.raises(ValueError, match="force_limit must be one of"):
+        prediction_spread([0], ProjectPaths(tmp_path), "stall")
+    with pytest.raises(SystemExit) as stop:
+        main(["--force-limit", "stall"])
+    assert stop.value.code == 2

@@ -10,6 +10,10 @@ object, Algorithm 1 with hard elimination). Realisation r takes the seeds ``1 + 
 own, so its row reproduces ``scenario2_summary.json`` and ``sim_table1_summary.json``.
 The physics is the same; only the noise draws differ. Each realisation takes about two
 minutes on 2 cores, and the command is not part of ``nox -s reproduce``.
+
+``--force-limit driver`` runs the same chain with the ReFlex at the force limit its
+driver's overload threshold implies (:func:`hapnb.sim.reflex.at_driver_force_limit`, a
+what-if: the model keeps 0.12 N m, see :func:`hapnb.sim.hands.reflex_takktile`).
 """
 
 from __future__ import annotations
@@ -27,16 +31,26 @@ from hapnb.objects.scenario2 import compare_descriptions, run_scenario2
 from hapnb.paths import ProjectPaths
 from hapnb.pipeline import notebook_parameters
 from hapnb.results import write_csv
+from hapnb.sim import Hand
+from hapnb.sim.reflex import at_driver_force_limit
 
-__all__ = ["prediction_spread"]
+__all__ = ["FORCE_LIMITS", "prediction_spread"]
 
 #: The notebook whose chain the spread repeats; its parameters fix every size and seed.
 NOTEBOOK = "05-scenario2-uncertainty.ipynb"
+#: The force limits the chain can run at: the model's, and the one the driver implies.
+FORCE_LIMITS = ("model", "driver")
+
+
+def _hand(force_limit: str) -> str | Hand:
+    if force_limit not in FORCE_LIMITS:
+        raise ValueError(f"force_limit must be one of {FORCE_LIMITS}; got {force_limit!r}")
+    return "reflex-takktile" if force_limit == "model" else at_driver_force_limit()
 
 
 def _realisation(
-    r: int, published: pd.DataFrame, p: dict[str, Any]
-) -> dict[str, float | int | None]:
+    r: int, published: pd.DataFrame, p: dict[str, Any], force_limit: str
+) -> dict[str, float | int | str | None]:
     dataset_seed, bank_seed, trial_seed = (
         p[k] + 10 * r for k in ("dataset_seed", "bank_seed", "trial_seed")
     )
@@ -51,10 +65,12 @@ def _realisation(
         bank_seed=bank_seed,
         trial_seed=trial_seed,
         progress=False,
+        hand=_hand(force_limit),
     )
     describer, summary = chain.describer, chain.summary
     return {
         "realisation": r,
+        "force_limit": force_limit,
         "dataset_seed": dataset_seed,
         "elbow_k": None if describer.elbow_k_ is None else int(describer.elbow_k_),
         "k_used": int(describer.n_clusters_),
@@ -71,7 +87,9 @@ def _realisation(
     }
 
 
-def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.DataFrame:
+def prediction_spread(
+    realisations: Sequence[int], paths: ProjectPaths, force_limit: str = "model"
+) -> pd.DataFrame:
     """One row per realisation: the describer's K and the Scenario 2 predictions.
 
     Parameters
@@ -81,11 +99,13 @@ def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.Da
     paths : ProjectPaths
         The project: the published Table 1, and notebook 05's parameters
         (:func:`hapnb.pipeline.notebook_parameters`).
+    force_limit : {"model", "driver"}, default="model"
+        The ReFlex's force limit: the model's, or the driver's (a what-if).
 
     Returns
     -------
     DataFrame
-        ``realisation``, ``dataset_seed``, ``elbow_k``, ``k_used``,
+        ``realisation``, ``force_limit``, ``dataset_seed``, ``elbow_k``, ``k_used``,
         ``adjusted_rand_index`` (against the published Table 1), ``bank_agreement``,
         ``correct`` and ``mean_grasps`` (Scenario 2), ``mean_grasps_without`` (exact
         measurements), ``gave_up_trials``, ``scenario1_correct`` (fresh grasps at the
@@ -93,9 +113,11 @@ def prediction_spread(realisations: Sequence[int], paths: ProjectPaths) -> pd.Da
     """
     if any(int(r) < 0 for r in realisations):
         raise ValueError(f"realisations must be >= 0; got {list(realisations)}")
+    _hand(force_limit)  # refused before any work
     published = load_published_labels(paths.external / "xia2021_table1_labels.csv")
     parameters = notebook_parameters(paths, NOTEBOOK)
-    return pd.DataFrame([_realisation(int(r), published, parameters) for r in realisations])
+    rows = [_realisation(int(r), published, parameters, force_limit) for r in realisations]
+    return pd.DataFrame(rows)
 
 
 def main(argv: Sequence[str] | None = None) -> None:
@@ -104,6 +126,12 @@ def main(argv: Sequence[str] | None = None) -> None:
     parser.add_argument("--realisations", type=int, default=4, help="how many, from 0")
     parser.add_argument("--root", default=None, help="project root (found from the cwd by default)")
     parser.add_argument("--out", help="CSV file to write")
+    parser.add_argument(
+        "--force-limit",
+        choices=FORCE_LIMITS,
+        default="model",
+        help="the ReFlex's force limit: the model's (default) or the driver's (a what-if)",
+    )
     args = parser.parse_args(argv)
     if args.realisations < 1:
         parser.error(f"--realisations must be >= 1; got {args.realisations}")
@@ -112,7 +140,8 @@ def main(argv: Sequence[str] | None = None) -> None:
             check_output_path(args.out, "--out")
         except ValueError as err:
             parser.error(str(err))
-    table = prediction_spread(range(args.realisations), ProjectPaths.discover(args.root))
+    paths = ProjectPaths.discover(args.root)
+    table = prediction_spread(range(args.realisations), paths, args.force_limit)
     print(table.round(4).to_string(index=False))
     summary = table[["elbow_k", "k_used", "correct", "mean_grasps"]].agg(
         ["mean", "std", "min", "max"]

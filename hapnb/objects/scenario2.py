@@ -29,7 +29,7 @@ from sklearn.metrics import adjusted_rand_score
 
 from hapnb.io.paper_values import load_paper_values
 from hapnb.objects.xia2021 import first_pose_choice
-from hapnb.sim import Noise, load_catalogue, simulate_grasps
+from hapnb.sim import Hand, Noise, load_catalogue, simulate_grasps
 from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
 from hapnb.stats import wilson_interval
 from hapnb.strategies.descriptions import GraspDescriber
@@ -117,7 +117,7 @@ class ClusterBank:
         seed: int,
         *,
         catalogue: str = "xia2021-objects",
-        hand: str = "reflex-takktile",
+        hand: str | Hand = "reflex-takktile",
         codebook: GraspDescriber | None = None,
     ) -> ClusterBank:
         """Simulate ``n`` noisy grasps per (object, pose) and classify them.
@@ -132,8 +132,11 @@ class ClusterBank:
             Grasps per (object, pose).
         seed : int
             Seed of the simulation.
-        catalogue, hand : str
+        catalogue : str
             What to simulate.
+        hand : str or Hand
+            With what (a registry name or a variant, such as
+            :func:`hapnb.sim.reflex.at_driver_force_limit`).
         codebook : GraspDescriber, optional
             A second, finer clustering of the same grasps, stored as ``codes``.
         """
@@ -370,15 +373,16 @@ def compare_descriptions(published: pd.DataFrame, simulated: pd.DataFrame) -> di
     }
 
 
-def simulated_dataset(*, repeats: int, seed: int) -> pd.DataFrame:
+def simulated_dataset(
+    *, repeats: int, seed: int, hand: str | Hand = "reflex-takktile"
+) -> pd.DataFrame:
     """The simulated dataset of notebooks 05 and 08: every object and pose of the catalogue.
 
-    ``repeats`` grasps of each (object, pose) of ``xia2021-objects`` by the ReFlex under
-    :data:`~hapnb.sim.defaults.DATASET_NOISE`, drawn with ``seed``.
+    ``repeats`` grasps of each (object, pose) of ``xia2021-objects`` by the ReFlex (or a
+    variant of it, ``hand``) under :data:`~hapnb.sim.defaults.DATASET_NOISE`, drawn with
+    ``seed``.
     """
-    return simulate_grasps(
-        "xia2021-objects", "reflex-takktile", repeats=repeats, noise=DATASET_NOISE, seed=seed
-    )
+    return simulate_grasps("xia2021-objects", hand, repeats=repeats, noise=DATASET_NOISE, seed=seed)
 
 
 @dataclass(frozen=True)
@@ -431,6 +435,7 @@ def run_scenario2(
     scenario1_bank_size: int = 10,
     start_pose: Any = PAPER_START_POSE,
     progress: bool = True,
+    hand: str | Hand = "reflex-takktile",
 ) -> Scenario2Run:
     """Notebook 05's chain: the simulated dataset, its Table 1, and Scenario 2 at +-20 degrees.
 
@@ -446,14 +451,16 @@ def run_scenario2(
     pose under :data:`~hapnb.sim.defaults.DATASET_NOISE` (the known pose, the repeat noise)
     drawn with a child seed of ``bank_seed``. One generator seeded with ``trial_seed`` drives
     the exact run, then Scenario 2, then Scenario 1, then Scenario 2 again from IG's own first
-    pose (``summary["ig_start"]``, reported beside the Pose 1 start).
+    pose (``summary["ig_start"]``, reported beside the Pose 1 start). ``hand`` simulates
+    every grasp of the chain (the ReFlex by default; a variant such as
+    :func:`hapnb.sim.reflex.at_driver_force_limit` for a what-if).
     :mod:`hapnb.objects.prediction_spread` runs this chain under other seeds.
 
     Returns
     -------
     Scenario2Run
     """
-    grasps = simulated_dataset(repeats=repeats, seed=dataset_seed)
+    grasps = simulated_dataset(repeats=repeats, seed=dataset_seed, hand=hand)
     describer = GraspDescriber(
         unique_descriptions=True,
         k_range=(2, k_max),
@@ -473,7 +480,7 @@ def run_scenario2(
         rng,
         object_names=list(descriptions.index),
     )[["object", "grasps"]]
-    bank = ClusterBank.simulate(describer, SCENARIO2_NOISE, bank_size, seed=bank_seed)
+    bank = ClusterBank.simulate(describer, SCENARIO2_NOISE, bank_size, seed=bank_seed, hand=hand)
     accuracy, efficiency = scenario2_tables(describer, bank, n_trials, rng, start_pose=start_pose)
     summary = scenario2_summary(accuracy, efficiency, without, round_objects())
     summary["bank_size"] = bank_size
@@ -481,7 +488,9 @@ def run_scenario2(
     summary["bank_agreement"] = float(bank.agreement(descriptions).to_numpy().mean())
     summary["start_pose"] = _plain(start_pose)
     scenario1_seed = int(np.random.SeedSequence([bank_seed, 1]).generate_state(1)[0])
-    fresh = ClusterBank.simulate(describer, DATASET_NOISE, scenario1_bank_size, seed=scenario1_seed)
+    fresh = ClusterBank.simulate(
+        describer, DATASET_NOISE, scenario1_bank_size, seed=scenario1_seed, hand=hand
+    )
     accuracy1, efficiency1 = scenario2_tables(
         describer, fresh, n_trials, rng, start_pose=start_pose
     )
