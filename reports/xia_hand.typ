@@ -93,7 +93,8 @@ At it, too, a touching grasp presses #r2(driver_chk.distal_pressed_touching) dis
 fingers on average (#r2(turns.model.mean_turn_deg)°; #r2(turns.at("paper closing speed").mean_turn_deg)° at the paper's
 closing rate; `hapnb.sim.checks.box_turn_checks`)#if (driver_chk.distal_pressed_touching >= 1 and turns.at("driver force limit").mean_turn_deg >= turns.model.offset_deg / 2) [: the wrap and the squaring-up the tests ask for
 (at least one distal pad, and half the offset) come with the documented force, and what keeps that force a deviation is
-the pads' contact, not the hand's shape]. Where the maker's documents are silent (its URDF gives no mass, damping or joint limit), the table sets the figures of
+the pads' contact, not the hand's shape]. What that force would do to the predictions is measured outside the
+reproduce: `python -m hapnb.objects.prediction_spread --force-limit driver` runs notebook 05's chain at it. Where the maker's documents are silent (its URDF gives no mass, damping or joint limit), the table sets the figures of
 a published Gazebo model of the hand (`axkoenig/reflex_stack`) beside the model's estimates: link masses, joint
 damping and the distal flexure. They are listed, not adopted: that model drives each joint by its own position
 controller, where this one pulls one tendon over both joints, and its joint damping alone would take more than the
