@@ -40,9 +40,7 @@ TRACED_ANGLES = (0.0, 45.0, 90.0, 135.0)
 BOXES = (5, 6, 13, 14)
 
 
-def box_turns(
-    hand: Any, offset_deg: float, catalogue: str | Catalogue = "xia2021-objects"
-) -> np.ndarray:
+def box_turns(hand: Any, offset_deg: float) -> np.ndarray:
     """How far each box turns towards the fingers when grasped ``offset_deg`` off its faces.
 
     Each of :data:`BOXES` at the four poses of height 1, noise-free, with the hand turned
@@ -56,7 +54,7 @@ def box_turns(
     """
     if not (np.isfinite(offset_deg) and offset_deg != 0.0):
         raise ValueError(f"offset_deg must be a finite, non-zero angle; got {offset_deg!r}")
-    cat, the_hand = load_catalogue(catalogue), get_hand(hand)
+    cat, the_hand = load_catalogue("xia2021-objects"), get_hand(hand)
     poses = [cat.pose(p) for p in (1, 2, 3, 4)]
     angles = np.array([p.angle for p in poses]) + offset_deg
     heights = np.array([p.height_index for p in poses])
@@ -67,7 +65,7 @@ def box_turns(
     return np.concatenate(turns)
 
 
-def box_turn_checks(hand: Any, offset_deg: float = 15.0) -> dict[str, float]:
+def box_turn_checks(hand: Any, offset_deg: float = 15.0) -> dict[str, float | int]:
     """:func:`box_turns` at ``+offset_deg`` and ``-offset_deg``, summarised.
 
     Returns
