@@ -1262,8 +1262,7 @@ def test_a_settled_contact_is_all_compression_at_the_materials_stiffness():
     # back from MuJoCo's constraint rows, so what sinks in beyond it at the end is ~0.
     import mujoco
 
-    from hapnb.sim.hand_names import get_hand
-    from hapnb.sim.trace import static_stiffness
+    from hapnb.sim.trace import start_grasp, static_stiffness
 
     traces = _reflex_traces()
     for (obj, angle), trace in traces.items():
@@ -1273,18 +1272,8 @@ def test_a_settled_contact_is_all_compression_at_the_materials_stiffness():
     assert any(t.object_depth_mm[-1] > 0 for t in traces.values())
     # And the stiffness read back is the material's, on the fingers resting on a glass bottle
     # at the end of the same ramp and hold as trace_grasp's.
-    from hapnb.sim.scene import build_scene
-    from hapnb.sim.settling import _STATE
-    from hapnb.sim.simulate import _GraspSetup
-
-    cat, hand = load_catalogue("xia2021-objects"), get_hand("reflex-takktile")
-    scene = build_scene(cat, 1, hand)
-    data = mujoco.MjData(scene.model)
-    setup = _GraspSetup.of(scene, cat, data, np.zeros(1, int), np.zeros(1), np.zeros((1, 2)))
-    mujoco.mj_setState(scene.model, data, setup.state0, _STATE)
-    data.mocap_pos[scene.mocap_id] = setup.mocap_pos[0]
-    data.mocap_quat[scene.mocap_id] = setup.mocap_quat[0]
-    for target in setup.ctrl:
+    scene, data, ctrl = start_grasp("xia2021-objects", "reflex-takktile", 1, 0.0)
+    for target in ctrl:
         data.ctrl[scene.actuator_ids] = target
         mujoco.mj_step(scene.model, data)
     objects, links = set(scene.object_geoms.tolist()), set(scene.hand_geoms.tolist())

@@ -22,11 +22,11 @@ from . import cache
 from .catalogue import Catalogue, load_catalogue
 from .hand_names import get_hand
 from .hands import Hand
-from .scene import build_scene
+from .scene import Scene, build_scene
 from .settling import _STATE
 from .simulate import _GraspSetup
 
-__all__ = ["GraspTrace", "static_stiffness", "step_depths", "trace_grasp"]
+__all__ = ["GraspTrace", "start_grasp", "static_stiffness", "step_depths", "trace_grasp"]
 
 _MM = 1e-3
 
@@ -72,6 +72,32 @@ def static_stiffness(data: mujoco.MjData, contact: int) -> float:
     return float(k * impedance / data.efc_R[row])
 
 
+def start_grasp(
+    catalogue: str | Catalogue, hand: str | Hand, object_id: Any, angle_deg: float
+) -> tuple[Scene, mujoco.MjData, np.ndarray]:
+    """One noise-free grasp set up to be stepped by hand, as the simulator starts it.
+
+    The scene, its data in the grasp's initial state with the mount placed, and the servo
+    targets of every step of the closing ramp and hold, shape (n_step, n_fingers): step
+    ``t`` sets ``data.ctrl[scene.actuator_ids] = ctrl[t]`` and calls :func:`mujoco.mj_step`.
+
+    Parameters
+    ----------
+    catalogue, hand, object_id, angle_deg
+        As for :func:`trace_grasp`.
+    """
+    cat = load_catalogue(catalogue)
+    scene = build_scene(cat, object_id, get_hand(hand))
+    data = mujoco.MjData(scene.model)
+    setup = _GraspSetup.of(
+        scene, cat, data, np.zeros(1, dtype=int), np.array([float(angle_deg)]), np.zeros((1, 2))
+    )
+    mujoco.mj_setState(scene.model, data, setup.state0, _STATE)
+    data.mocap_pos[scene.mocap_id] = setup.mocap_pos[0]
+    data.mocap_quat[scene.mocap_id] = setup.mocap_quat[0]
+    return scene, data, setup.ctrl
+
+
 def trace_grasp(
     catalogue: str | Catalogue, hand: str | Hand, object_id: Any, angle_deg: float
 ) -> GraspTrace:
@@ -90,17 +116,8 @@ def trace_grasp(
     -------
     GraspTrace
     """
-    cat = load_catalogue(catalogue)
-    the_hand = get_hand(hand)
-    scene = build_scene(cat, object_id, the_hand)
-    model = scene.model
-    data = mujoco.MjData(model)
-    setup = _GraspSetup.of(
-        scene, cat, data, np.zeros(1, dtype=int), np.array([float(angle_deg)]), np.zeros((1, 2))
-    )
-    mujoco.mj_setState(model, data, setup.state0, _STATE)
-    data.mocap_pos[scene.mocap_id] = setup.mocap_pos[0]
-    data.mocap_quat[scene.mocap_id] = setup.mocap_quat[0]
+    scene, data, ctrl = start_grasp(catalogue, hand, object_id, angle_deg)
+    model, the_hand = scene.model, scene.hand
     finger_of = np.full(model.ngeom, -1)
     for k, f in enumerate(the_hand.fingers):
         for j in range(len(f.links)):
@@ -111,14 +128,14 @@ def trace_grasp(
     is_hand[scene.hand_geoms] = True
     is_palm = np.zeros(model.ngeom, dtype=bool)
     is_palm[model.geom("palm").id] = True
-    n_step = len(setup.ctrl)
+    n_step = len(ctrl)
     object_depth = np.zeros(n_step)
     object_excess = np.zeros(n_step)
     wrench = np.zeros(6)
     finger_depth = np.zeros(n_step)
     palm_depth = np.zeros(n_step)
     for t in range(n_step):
-        data.ctrl[scene.actuator_ids] = setup.ctrl[t]
+        data.ctrl[scene.actuator_ids] = ctrl[t]
         mujoco.mj_step(model, data)
         ncon = data.ncon
         if not ncon:
