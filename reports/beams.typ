@@ -241,7 +241,8 @@ of the first glance, and actions are the cumulative AoA shifts. The identifiers 
 descriptions, and a Bayesian posterior whose P(code | beam-angle pair) is learnt from the training grasps,
 smoothed as on the objects: each training grasp is spread over the codebook codes near it, by the bandwidth of highest
 leave-one-out log-likelihood (column `bandwidth` of `results/comparison_beams.csv`), and Perks' pseudo-count 1/K is added (it was a pseudo-count of 0.5).
-The policies are the variance rule, EIG, Algorithm 1's IG and random. Every one of the #sg.n_pairs starts is run,
+#let n_run = json("results/planning_vs_eig_beams.json").comparisons.first().trials
+The policies are the variance rule, EIG, Algorithm 1's IG and random. #if n_run == sg.n_pairs [Every one of the #sg.n_pairs starts is run,] else [#n_run of the #sg.n_pairs starts are run (a regular subset, every start in #calc.round(sg.n_pairs / n_run) for the reproduce's time: `start_stride` of notebook 09),]
 with glances drawn from a bank of fresh simulated grasps (the same draws for every pair, none twice in one attempt), with no
 noise and at the stated noise `BEAM_NOISE` (scale 1, "planned"). Every pair is scored by the one evaluator of both studies
 (`hapnb.strategies.evaluation`): accuracy is read from each trial's first attempt (an independent identification);
@@ -268,8 +269,12 @@ stated noise. Hatched: the beam paper's method. Simulated data.])
   if rows.len() == 0 or paper == none { return [] }
   let fast = rows.sorted(key: r => float(r.mean_grasps)).first()
   let span(r) = r2(float(r.mean_grasps)) + " (" + r2(float(r.ci_low)) + "–" + r2(float(r.ci_high)) + ")"
-  if fast == paper [In the setting "#u", the beam paper's method needs the fewest glances of every pair,
-    #span(paper). ] else [In the setting "#u", #fast.policy + #fast.identifier needs the fewest glances,
+  let second = rows.sorted(key: r => float(r.mean_grasps)).at(1, default: none)
+  if fast == paper and second != none and float(second.ci_low) > float(paper.ci_high) [In the setting "#u", the beam
+    paper's method needs the fewest glances of every pair, #span(paper), its interval below every other pair's. ] else if fast == paper [In the
+    setting "#u", the beam paper's method needs the fewest glances on average, #span(paper), and
+    #if second != none [#second.policy + #second.identifier the next fewest, #span(second): the intervals overlap, so no
+    difference is shown.] ] else [In the setting "#u", #fast.policy + #fast.identifier needs the fewest glances,
     #span(fast), and the beam paper's method (variance + votes) #span(paper): #if float(paper.ci_low) > float(fast.ci_high) [the
     intervals do not overlap, so the paper's method needs more glances.] else [the intervals overlap, so no difference is shown.] ]
 }
@@ -277,10 +282,10 @@ stated noise. Hatched: the beam paper's method. Simulated data.])
   let var = cmb.find(r => r.uncertainty == u and r.policy == "variance" and r.identifier == "Bayes")
   let eig = cmb.find(r => r.uncertainty == u and r.policy == "EIG" and r.identifier == "Bayes")
   if var == none or eig == none { return [] }
-  let word = if float(var.ci_low) > float(eig.ci_high) [more glances than] else if float(var.ci_high) < float(eig.ci_low) [fewer glances than] else [no clear difference in glances from]
-  [In the setting "#u", the variance rule with the Bayesian identifier needs #r2(float(var.mean_grasps)) glances
-  (#r2(float(var.ci_low))–#r2(float(var.ci_high))), EIG with it #r2(float(eig.mean_grasps))
-  (#r2(float(eig.ci_low))–#r2(float(eig.ci_high))): #word EIG + Bayes. ]
+  let word = if float(var.ci_low) > float(eig.ci_high) [variance + Bayes needs more glances] else if float(var.ci_high) < float(eig.ci_low) [variance + Bayes needs fewer glances] else [the intervals overlap, so no difference is shown]
+  [In the setting "#u", variance + Bayes needs #r2(float(var.mean_grasps)) glances
+  (#r2(float(var.ci_low))–#r2(float(var.ci_high))) and EIG + Bayes #r2(float(eig.mean_grasps))
+  (#r2(float(eig.ci_low))–#r2(float(eig.ci_high))): #word. ]
 }
 #for u in settings { votes_vs_rest(u) }
 A wrong vote above τ ends a run. The Bayesian identifier
@@ -323,8 +328,8 @@ identifier in expected glances to #pct(pvb.confidence), with fewer scenarios and
 by the cost of the move, and the rollout sums the costs of its scenarios. The cost model is an assumption, set
 before any result was seen, since the beam paper gives no timings: #pvb.cost_model.seconds_per_glance s per
 glance, plus #r3(pvb.cost_model.seconds_per_degree) s per degree turned, the shorter way round. Every row of
-the table above also carries `mean_seconds` under this model. Every start, the same bank and seed for every
-pair, with paired bootstrap 95% intervals over trials:
+`results/comparison_beams.csv` (the table of every pair above) also carries `mean_seconds` under this model. The same
+starts, bank and seed for every pair, with paired bootstrap 95% intervals over trials:
 
 #table(columns: 6, align: (left, left, left, right, right, right),
   table.header([pair], [against], [noise], [ratio (95% interval)], [accuracy], [accuracy, against]),

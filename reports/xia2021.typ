@@ -191,12 +191,14 @@ masses; for the beam gripper, mapped to MuJoCo's contact time constant). The mea
   ..mat.filter(r => r.catalogue == "xia2021-objects").map(r => (r.material, r.stiffness_kpa, r2(float(r.force_n)), r3(float(r.indentation_mm)), if r.force_per_mm == "" [—] else [#calc.round(float(r.force_per_mm))])).flatten(),
 )
 Force over indentation grows with the stiffness up to that of the pad rubber and levels off above it, as
-springs in series do: on rigid bodies the pad is the compliant part. Three behaviours once listed here as
-gaps are now tests that pass in `tests/test_sim.py`: the stiffer of the two balls presses no more pads, its contact
-patch being no wider (`test_stiffer_object_presses_no_more_pads`; it asked for the higher peak pressure before the
-hand closed at its driver's speed, which held only while the links' impact pressed both balls alike), a round object's readings under rotation stay within the
-dataset's sensor noise (`test_round_objects_read_alike_under_rotation`), and a box turned by up to 15° turns, on
-average, toward the fingers' alignment as they close (`test_free_box_turns_toward_the_fingers`).
+springs in series do: on rigid bodies the pad is the compliant part. Of three behaviours once listed here
+as gaps, one is now a test that passes in `tests/test_sim.py`: the stiffer of the two balls presses no more pads, its
+contact patch being no wider (`test_stiffer_object_presses_no_more_pads`). The test once asked for the higher peak
+pressure as well; that held only while the links' impact, at an earlier model's 5.7 rad/s closing, pressed both
+balls alike. The other two passed at the 4 ms step and are expected failures at the model's 2 ms step (@xia-hand):
+a round object's readings under rotation stay within the dataset's sensor noise
+(`test_round_objects_read_alike_under_rotation`), and a box turned by up to 15° turns, on average, toward the fingers'
+alignment as they close (`test_free_box_turns_toward_the_fingers`).
 
 #figure(image("figures/sim_object_readings.png"),
   caption: [Simulated readings of one object at its #sim.n_object_poses poses (mean of repeats, each sensor scaled to its
@@ -258,8 +260,9 @@ against the pads, and the free-standing object slides and turns while the finger
 #pct(chk.moved_share) of the noise-free grasps by more than 1 mm or 2°), settling where the three torque-limited
 fingers balance. #if st1.first_pose.pose != px.scenario2.first_pose [On the simulated table Algorithm 1's IG policy
 starts at Pose #st1.first_pose.pose (largest MIG #r3(st1.first_pose.max_mig), tied at Pose(s) #pose_list(st1.first_pose.mig_tied)),
-not at Pose #px.scenario2.first_pose as the paper's runs do; the Scenario 2 runs below choose their poses on the simulated
-table, so they start there.] else [On the simulated table too, Algorithm 1's IG policy starts at Pose #st1.first_pose.pose.]
+not at Pose #px.scenario2.first_pose where the paper's runs start. The Scenario 2 runs below start at Pose #s2.start_pose, as the
+paper's did, and choose their later poses on the simulated table; runs that start at IG's own first pose are reported
+beside them (@xia-hand).] else [On the simulated table too, Algorithm 1's IG policy starts at Pose #st1.first_pose.pose.]
 
 #let pf = st1.paper_faithful
 #let pressed = st1.noise_columns_pressed_noise_free.pairs().filter(p => p.at(1) > 0)
@@ -319,10 +322,17 @@ ticks: median). Simulated data.])
   [average grasps, objects with edges], [—], [#r2(s2.mean_grasps_not_round)], [],
 )
 
-*What agrees.* As in the paper, round objects shrug off the orientation error and objects with sharp,
-angular features do not: on average #r2(s2.mean_grasps_round) grasps for the round objects against
-#r2(s2.mean_grasps_not_round) for the others, and #pct(s2.correct_round) against #pct(s2.correct_not_round)
-correct. The reason is the one the paper gives: turning an edge by up to #(s2.orientation_error)° moves its contact onto other
+#let gg = s2.grasps_not_round_minus_round
+#let cg = s2.correct_round_minus_not_round
+#let gap_words(g, more, fewer) = if g.at(1) > 0 [#more] else if g.at(2) < 0 [#fewer] else [no clear difference]
+*What agrees.* On average #r2(s2.mean_grasps_round) grasps for the round objects against
+#r2(s2.mean_grasps_not_round) for the others (the others' mean less the round ones' #r2(gg.at(0)), 95% interval
+#r2(gg.at(1))–#r2(gg.at(2)) over objects: #gap_words(gg, [the edged objects need more], [the edged objects need fewer])),
+and #pct(s2.correct_round) against #pct(s2.correct_not_round) correct (difference #pct(cg.at(0)),
+#pct(cg.at(1))–#pct(cg.at(2)): #gap_words(cg, [the round objects are identified more often], [the round objects are identified less often])).
+#if gg.at(1) > 0 and cg.at(1) > 0 [As in the paper, round objects shrug off the orientation error and objects with
+sharp, angular features do not.] else [The paper's finding, that round objects shrug off the orientation error and
+objects with sharp, angular features do not, is not shown at this interval.] The reason is the one the paper gives: turning an edge by up to #(s2.orientation_error)° moves its contact onto other
 sensors of the finger, while a circle turned by any angle presses the same sensors.
 
 *What does not, and why.* The simulated uncertainty costs far more than the paper's #fixed(px.scenario2.mean_grasps, 2) grasps: only
@@ -390,7 +400,11 @@ reaches #pct(cms.paper_method_accuracy_20) accuracy and needs at least #r2(cms.p
 to a correct answer. EIG + Bayes reaches #pct(cms.bayes_eig_accuracy_20) (95% interval from
 #pct(cms.bayes_eig_accuracy_20_ci_low)) with #r2(cms.bayes_eig_grasps_20) grasps, that is
 #pct(cms.bayes_eig_grasps_ratio_to_paper) of the paper's. Accuracy ≥ #pct(cms.accuracy_goal):
-#if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < cms.accuracy_goal [ (the interval's lower end lies below #pct(cms.accuracy_goal))]. At most half the grasps: #if cms.goal_half_grasps_met [met by the point estimate] else [not met].
+#if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < cms.accuracy_goal [ (the interval's lower end lies below #pct(cms.accuracy_goal))]. At most half the grasps: #if cms.goal_half_grasps_met [met by the point estimate] else [not met]. These are not Scenario 2's figures (@scenario2: #pct(s2.overall_correct) and #r2(s2.mean_grasps) grasps from
+Pose #s2.start_pose; #pct(s2.ig_start.overall_correct) and #r2(s2.ig_start.mean_grasps) from IG's own first pose): here every
+policy chooses its first pose, the test bank is drawn apart (#cms.bank_size grasps per (object, pose), against #s2.bank_size),
+each object gets #cms.trials_per_object trials (against #s2.trials), and a trial gives up after fewer attempts (both
+grasp figures are lower bounds; this one is cut sooner).
 
 #figure(image("figures/comparison_objects_sweep.png"), caption: [Where each strategy breaks as
 the orientation error grows. Every setting's banks come from one seed (common random numbers: the same draws,
@@ -400,12 +414,14 @@ run in the two main settings only (0° and ±20°), for run time. Simulated data
 sensors' noise, without orientation error. Simulated data.])
 
 *The optimum as a reference.* With exact measurements each policy's average is set beside the least any
-adaptive policy can reach (the exhaustive search of section 3):
+adaptive policy can reach (the exhaustive search of section 3). Here each policy makes its first grasp at the pose it
+chooses itself. Scenario 2's runs start at Pose #s2.start_pose, as the paper's did: from there IG needs
+#r2(s2.mean_grasps_without) grasps on the simulated Table 1 without uncertainty (@scenario2), against its row for the simulated Table 1 below:
 
-#table(columns: 4, align: (left, left, right, right),
+#block(breakable: false)[#table(columns: 4, align: (left, left, right, right),
   table.header([label table], [policy], [average grasps], [above the optimum]),
   ..gaps.map(r => (r.table, r.policy, r2(float(r.mean_grasps)), pct(float(r.gap)))).flatten(),
-)
+)]
 #let pub_gap(name) = gaps.find(r => r.table == "published Table 1" and r.policy == name)
 #let at_optimum(name) = { let r = pub_gap(name); r != none and float(r.gap) == 0 }
 #let random_tables = csv("results/policies_vs_optimum.csv", row-type: dictionary)
@@ -441,7 +457,7 @@ family, each cell a uniformly drawn cluster), each policy's average grasps divid
   ..pvo.map(r => (r.family, r.policy, r4(float(r.mean_ratio)), r4(float(r.worst_ratio)),
     pct(float(r.within_1pct)), pct(float(r.at_optimum)))).flatten(),
 )
-The time per decision is measured by `benchmarks/bench_policies.py`, side by side for every policy in one run.
+The time per decision is measured by `benchmarks/bench_policies.py`, side by side for every policy in one run; it is not part of the reproduce, so no time is printed here.
 
 *With uncertainty.* With the Bayesian identifier the planning policy is a sampled rollout
 (`SampledRolloutPolicy`, at its default bounds). The #cms.rollout_candidates actions of largest EIG are each scored
@@ -460,7 +476,8 @@ numbers, test bank and seed), with a paired bootstrap 95% interval over trials:
   let level = u.accuracy >= cms.accuracy_goal
   let good = level and u.accuracy >= u.against_accuracy
   let grasps = if u.ci_high < 1 [fewer grasps (the interval lies below 1)] else if u.ci_low > 1 [more grasps (the interval lies above 1)] else [no clear difference in grasps (the interval #r3(u.ci_low)–#r3(u.ci_high) includes 1)]
-  if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if good { [not shown: #grasps] } else if not level { [not met: the accuracy is below the goal, with #grasps] } else { [not met: a lower accuracy than EIG + Bayes, with #grasps] }
+  let short = int(calc.round((u.against_accuracy - u.accuracy) * u.trials))
+  if u.ci_high < 1 and good { [met: the whole interval lies below 1] } else if good { [not shown: #grasps] } else if not level { [not met: the accuracy is below the goal, with #grasps] } else { [not met as worded: its accuracy, #pct(u.accuracy), is below EIG + Bayes's #pct(u.against_accuracy) by #short of #u.trials trials (no interval was computed for that difference), with #grasps] }
 }
 At ±20° the goal (fewer grasps than EIG + Bayes at equal or better accuracy, at least #pct(cms.accuracy_goal)) is
 #goal(u20). Without orientation error it is #goal(pvs.at("none")). Simulated data.
@@ -470,8 +487,8 @@ and trials; it is not part of the reproduce, whose time it would double.
 The same command measures, with `--pairs 'summed rollout+Bayes'`, a rollout whose scores carry no sampling
 noise (`ExpectedRolloutPolicy`): each candidate's expected grasps are summed over the posterior predictive's
 outcomes instead of drawn, the fewest outcomes holding #pct(cms.summed_mass) of each branch's predictive one by one
-and the others as one branch. It is not in the sweep above, whose time it would push past the reproduce's bound.
+and the others as one branch. It is not in the sweep above, whose time it would push past the reproduce's bound, so no result of it is printed here.
 
 #v(1em)
 #text(size: 8pt, fill: gray)[Built by `nox -s reproduce` (the notebooks through papermill, then this
-Typst source). Sections 1–3 use the published Table 1 only; the later sections are simulated.]
+Typst source). Sections 1–3 use the published Table 1 only; the later sections are simulated, except where a table or figure names the published Table 1.]

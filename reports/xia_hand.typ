@@ -35,7 +35,7 @@ K = #st1.elbow_k, against #before.elbow_k before.
 The chain now does the same: #s2.scenario1.bank_size fresh grasps per (object, pose) with the dataset's repeat noise,
 classified and identified by Algorithms 3 and 4. Every run starts at Pose #s2.start_pose, as the paper's did
 (section 4.2.2: "the first grasp is carried out at Pose 1"); Algorithm 1's own first pose on the simulated Table 1
-is Pose #s2.ig_start.pose, and Scenario 2 started there is reported beside it.
+is Pose #s2.ig_start.pose, and Scenario 2 run from that pose is reported beside it.
 
 #block(breakable: false)[#text(size: 9pt)[#table(columns: 7, align: (left, right, right, right, right, right, left),
   table.header([prediction], [paper], [before], [solid hand], [4 ms step], [now], []),
@@ -156,8 +156,8 @@ driver's speed: no step of these grasps sinks a link more than 1 mm beyond its p
 material.] else [Not met at the driver's speed: some steps sink a link more than 1 mm beyond its pad's compression.]
 The finer step has a cost and side effects, marked in the tests: the simulator is slower
 (`benchmarks/bench_simulator.py`), and a cylinder grasped at 36 angles no longer reads alike at all of them (fingers
-1 and 2 touch it between the last proximal and the first distal pad, and at a few angles, the scene the same but for
-rounding, it ends pushed further and read on the distal pad). Still not met, and marked as such in the tests: a touching
+1 and 2 touch it between the last proximal and the first distal pad, and at a few angles, in scenes that differ only
+by rounding, it ends pushed further and read on the distal pad). Still not met, and marked as such in the tests: a touching
 grasp presses fewer than one distal pad on average, and boxes grasped off their faces turn little towards the fingers.
 
 // The source column gets the room (the rows stay short), and no row is split across pages.

@@ -468,3 +468,20 @@ def test_placement_draws_scale_one_unit_draw_in_a_fixed_order():
     assert not zero[1].any()
     assert not zero[2].any()
     np.testing.assert_array_equal(zero[3], 0.5 * p)
+
+
+def test_a_difference_of_means_and_its_interval_by_hand():
+    from hapnb.stats import mean_difference_interval
+
+    # (1, 2, 3): mean 2, variance 1; (4, 6): mean 5, variance 2 (ddof 1).
+    # se = sqrt(1/3 + 2/2) = sqrt(4/3); half-width 1.96 x that = 2.2632.
+    diff, low, high = mean_difference_interval([1, 2, 3], [4, 6])
+    assert diff == -3.0
+    assert low == pytest.approx(-3.0 - 1.96 * np.sqrt(4 / 3), rel=1e-9)
+    assert high == pytest.approx(-0.7368, abs=1e-4)
+    # One value on a side: the difference, but no interval.
+    diff, low, high = mean_difference_interval([1.0], [4, 6])
+    assert diff == -4.0
+    assert np.isnan(low)
+    assert np.isnan(high)
+    assert all(np.isnan(mean_difference_interval([], [1, 2])))

@@ -31,7 +31,7 @@ from hapnb.io.paper_values import load_paper_values
 from hapnb.objects.xia2021 import first_pose_choice
 from hapnb.sim import Hand, Noise, load_catalogue, simulate_grasps
 from hapnb.sim.defaults import DATASET_NOISE, SCENARIO2_NOISE
-from hapnb.stats import wilson_interval
+from hapnb.stats import mean_difference_interval, wilson_interval
 from hapnb.strategies.descriptions import GraspDescriber
 from hapnb.strategies.evaluation import (
     BankDraws,
@@ -304,6 +304,8 @@ def scenario2_summary(
     Returns
     -------
     dict
+        ``grasps_not_round_minus_round`` and ``correct_round_minus_not_round`` hold
+        (difference, low, high) over objects (:func:`hapnb.stats.mean_difference_interval`).
     """
     paper = _paper_scenario2()
     eff = efficiency.set_index("object")
@@ -311,6 +313,13 @@ def scenario2_summary(
     most = list(eff["mean_grasps"].sort_values(ascending=False, kind="stable").index[:n_most])
     least_accurate = list(acc["correct"].sort_values(kind="stable").index[:n_most])
     is_round = pd.Series({o: round_flags[o] for o in eff.index})
+    # Objects are the units: the edged objects' mean less the round ones', over objects.
+    grasps_gap = mean_difference_interval(
+        eff.loc[~is_round.to_numpy(), "mean_grasps"], eff.loc[is_round.to_numpy(), "mean_grasps"]
+    )
+    correct_gap = mean_difference_interval(
+        acc.loc[is_round.to_numpy(), "correct"], acc.loc[~is_round.to_numpy(), "correct"]
+    )
     return {
         "trials": int(eff["trials"].iloc[0]),
         "mean_grasps": float(eff["mean_grasps"].mean()),
@@ -327,6 +336,8 @@ def scenario2_summary(
         "mean_grasps_not_round": float(eff.loc[~is_round.to_numpy(), "mean_grasps"].mean()),
         "correct_round": float(acc.loc[is_round.to_numpy(), "correct"].mean()),
         "correct_not_round": float(acc.loc[~is_round.to_numpy(), "correct"].mean()),
+        "grasps_not_round_minus_round": list(grasps_gap),
+        "correct_round_minus_not_round": list(correct_gap),
         "paper_mean_grasps": paper["mean_grasps"],
         "paper_mean_grasps_without": paper["mean_grasps_without"],
         "gave_up_trials": int(eff["gave_up"].sum()),
