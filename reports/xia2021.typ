@@ -26,6 +26,7 @@
 #let px = toml("../data/external/paper_values.toml").xia2021
 #let pct(x) = str(calc.round(100 * x, digits: 1)) + "%"
 #let ids(xs) = xs.map(str).join(", ")
+#let r1(x) = str(calc.round(x, digits: 1))
 #let r2(x) = str(calc.round(x, digits: 2))
 #let r3(x) = str(calc.round(x, digits: 3))
 // x with exactly n decimals (0.1 -> "0.10"), as the paper prints.
@@ -328,8 +329,8 @@ ticks: median). Simulated data.])
 *What agrees.* On average #r2(s2.mean_grasps_round) grasps for the round objects against
 #r2(s2.mean_grasps_not_round) for the others (the others' mean less the round ones' #r2(gg.at(0)), 95% interval
 #r2(gg.at(1))–#r2(gg.at(2)) over objects: #gap_words(gg, [the edged objects need more], [the edged objects need fewer])),
-and #pct(s2.correct_round) against #pct(s2.correct_not_round) correct (difference #pct(cg.at(0)),
-#pct(cg.at(1))–#pct(cg.at(2)): #gap_words(cg, [the round objects are identified more often], [the round objects are identified less often])).
+and #pct(s2.correct_round) against #pct(s2.correct_not_round) correct (difference #r1(100 * cg.at(0)) percentage points,
+#r1(100 * cg.at(1))–#r1(100 * cg.at(2)): #gap_words(cg, [the round objects are identified more often], [the round objects are identified less often])).
 #if gg.at(1) > 0 and cg.at(1) > 0 [As in the paper, round objects shrug off the orientation error and objects with
 sharp, angular features do not.] else [The paper's finding, that round objects shrug off the orientation error and
 objects with sharp, angular features do not, is not shown at this interval.] The reason is the one the paper gives: turning an edge by up to #(s2.orientation_error)° moves its contact onto other
@@ -400,8 +401,8 @@ reaches #pct(cms.paper_method_accuracy_20) accuracy and needs at least #r2(cms.p
 to a correct answer. EIG + Bayes reaches #pct(cms.bayes_eig_accuracy_20) (95% interval from
 #pct(cms.bayes_eig_accuracy_20_ci_low)) with #r2(cms.bayes_eig_grasps_20) grasps, that is
 #pct(cms.bayes_eig_grasps_ratio_to_paper) of the paper's. Accuracy ≥ #pct(cms.accuracy_goal):
-#if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < cms.accuracy_goal [ (the interval's lower end lies below #pct(cms.accuracy_goal))]. At most half the grasps: #if cms.goal_half_grasps_met [met by the point estimate] else [not met]. These are not Scenario 2's figures (@scenario2: #pct(s2.overall_correct) and #r2(s2.mean_grasps) grasps from
-Pose #s2.start_pose; #pct(s2.ig_start.overall_correct) and #r2(s2.ig_start.mean_grasps) from IG's own first pose): here every
+#if cms.goal_accuracy_met [met by the point estimate] else [not met]#if cms.bayes_eig_accuracy_20_ci_low < cms.accuracy_goal [ (the interval's lower end lies below #pct(cms.accuracy_goal))]. At most half the grasps: #if cms.goal_half_grasps_met [met by the point estimate] else [not met]. These are not the figures of Scenario 2 (@scenario2: #pct(s2.overall_correct) and #r2(s2.mean_grasps) grasps from
+Pose #(s2.start_pose)\; #pct(s2.ig_start.overall_correct) and #r2(s2.ig_start.mean_grasps) from IG's own first pose): here every
 policy chooses its first pose, the test bank is drawn apart (#cms.bank_size grasps per (object, pose), against #s2.bank_size),
 each object gets #cms.trials_per_object trials (against #s2.trials), and a trial gives up after fewer attempts (both
 grasp figures are lower bounds; this one is cut sooner).

@@ -99,7 +99,7 @@ identification stops, on the same draws; one that never reaches it counts as wro
 
 The goals for the new identifier: ECE ≤ 0.02 on held-out identifications,
 #let ece_verdict(v) = if float(v) <= 0.02 [met] else [not met]
-#if float(rd_row("±20°").ece_steps) <= 0.02 and float(rd_row("none").ece_steps) <= 0.02 [met after every grasp] else [not met after every grasp in both settings (#ece_verdict(rd_row("none").ece_steps) without uncertainty, #r3(float(rd_row("none").ece_steps)); #ece_verdict(rd_row("±20°").ece_steps) at ±#(px.scenario2.orientation_error_deg)°, #r3(float(rd_row("±20°").ece_steps)))]#if float(rd_row("±20°").ece_final) <= 0.02 and float(rd_row("none").ece_final) <= 0.02 [; met at the last grasp;] else [; not met at the last grasp;]
+#if float(rd_row("±20°").ece_steps) <= 0.02 and float(rd_row("none").ece_steps) <= 0.02 [met after every grasp] else [not met after every grasp in both settings (#ece_verdict(rd_row("none").ece_steps) without uncertainty, #r3(float(rd_row("none").ece_steps))\; #ece_verdict(rd_row("±20°").ece_steps) at ±#(px.scenario2.orientation_error_deg)°, #r3(float(rd_row("±20°").ece_steps)))]#if float(rd_row("±20°").ece_final) <= 0.02 and float(rd_row("none").ece_final) <= 0.02 [; met at the last grasp;] else [; not met at the last grasp;]
 at a stop of 0.99 an accuracy of at least 99% within its interval,
 #if float(rd_row("±20°").at_level_ci_high) >= 0.99 and float(rd_row("none").at_level_ci_high) >= 0.99 [met (the intervals reach 99%).] else [not met at ±#(px.scenario2.orientation_error_deg)° (the interval ends at #pct(float(rd_row("±20°").at_level_ci_high))).]
 The every-grasp table counts several grasps of one identification, which are not independent;
