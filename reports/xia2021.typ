@@ -414,12 +414,14 @@ run in the two main settings only (0° and ±20°), for run time. Simulated data
 #figure(image("figures/comparison_objects_noise.png"), caption: [The same against the pressure
 sensors' noise, without orientation error. Simulated data.])
 
-*The optimum as a reference.* With exact measurements each policy's average is set beside the least any
-adaptive policy can reach (the exhaustive search of section 3). Here each policy makes its first grasp at the pose it
-chooses itself. Scenario 2's runs start at Pose #s2.start_pose, as the paper's did: from there IG needs
-#r2(s2.mean_grasps_without) grasps on the simulated Table 1 without uncertainty (@scenario2), against its row for the simulated Table 1 below:
+// The paragraph and its table on one page: the floating figures above would otherwise part them.
+#block(breakable: false)[*The optimum as a reference.* With exact measurements each policy's average is set beside
+the least any adaptive policy can reach (the exhaustive search of section 3). Here each policy makes its first grasp at
+the pose it chooses itself. The runs of Scenario 2 start at Pose #s2.start_pose, as the paper's did: from there IG needs
+#r2(s2.mean_grasps_without) grasps on the simulated Table 1 without uncertainty (@scenario2), against its row for the
+simulated Table 1 below.
 
-#block(breakable: false)[#table(columns: 4, align: (left, left, right, right),
+#table(columns: 4, align: (left, left, right, right),
   table.header([label table], [policy], [average grasps], [above the optimum]),
   ..gaps.map(r => (r.table, r.policy, r2(float(r.mean_grasps)), pct(float(r.gap)))).flatten(),
 )]

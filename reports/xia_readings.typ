@@ -43,11 +43,11 @@ chose #rdo.at("±20°").model, widened #r2(calc.min(..rdo.at("±20°").spread))�
 times across the poses; without uncertainty #rdo.none.model, widened
 #r2(calc.min(..rdo.none.spread))–#r2(calc.max(..rdo.none.spread)) times.
 
-#table(columns: 3, align: (left, right, right),
+#block(breakable: false)[#table(columns: 3, align: (left, right, right),
   table.header([model (±#(px.scenario2.orientation_error_deg)°)], [held-out log-likelihood (nats per grasp)], [chosen]),
   ..rmo.filter(r => r.spread == "").map(r => (r.model, r2(float(r.held_out_log_likelihood)),
     if r.chosen == "True" [yes] else [])).flatten(),
-)
+)]
 
 *Its EIG.* The expected information gain of each pose is a Monte Carlo estimate over
 #rdo.settings.n_samples draws of the model per (object, pose), made once per bank, vectorised
