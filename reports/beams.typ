@@ -278,22 +278,26 @@ stated noise. Hatched: the beam paper's method. Simulated data.])
     #span(fast), and the beam paper's method (variance + votes) #span(paper): #if float(paper.ci_low) > float(fast.ci_high) [the
     intervals do not overlap, so the paper's method needs more glances.] else [the intervals overlap, so no difference is shown.] ]
 }
-#let against_eig(u) = {
+#let against_eig(u, lead: none) = {
   let var = cmb.find(r => r.uncertainty == u and r.policy == "variance" and r.identifier == "Bayes")
   let eig = cmb.find(r => r.uncertainty == u and r.policy == "EIG" and r.identifier == "Bayes")
   if var == none or eig == none { return [] }
   let word = if float(var.ci_low) > float(eig.ci_high) [variance + Bayes needs more glances] else if float(var.ci_high) < float(eig.ci_low) [variance + Bayes needs fewer glances] else [the intervals overlap, so no difference is shown]
-  [In the setting "#u", variance + Bayes needs #r2(float(var.mean_grasps)) glances
+  [#if lead == none [In the setting "#u"] else [#lead], variance + Bayes needs #r2(float(var.mean_grasps)) glances
   (#r2(float(var.ci_low))–#r2(float(var.ci_high))) and EIG + Bayes #r2(float(eig.mean_grasps))
   (#r2(float(eig.ci_low))–#r2(float(eig.ci_high))): #word. ]
 }
 #for u in settings { votes_vs_rest(u) }
 A wrong vote above τ ends a run. The Bayesian identifier
 with EIG answers only once its posterior reaches #pct(bayes_stop.confidence), within a budget of
-#bayes_stop.budget glances per attempt. Its accuracy is #eigb.map(r => pct(float(r.accuracy)) + " at the " + r.uncertainty + " noise").join(" and "),
+#bayes_stop.budget glances per attempt. Its accuracy is #eigb.map(r => pct(float(r.accuracy)) + " in the setting “" + r.uncertainty + "”").join(" and "),
 with #eigb.map(r => pct(float(r.unidentified))).join(" and ") of the starts left unidentified when the budget ran out.
 The variance rule ignores what has already been observed and can return to shifts that no longer separate the
-candidates. #for u in settings { against_eig(u) }
+candidates. #let bayes_rows(u) = cmb.filter(r => r.uncertainty == u and r.identifier == "Bayes" and r.policy in ("variance", "EIG")).map(r => (r.policy, r.accuracy, r.mean_grasps, r.ci_low, r.ci_high))
+#if settings.len() > 1 and settings.all(u => bayes_rows(u) == bayes_rows(settings.first())) [#against_eig(settings.first(), lead: [In every setting (#settings.map(u => "“" + u + "”").join(", ", last: " and "))]) The
+  two settings give these two pairs the same figures, trial for trial: the Bayesian identifier reads each glance's
+  codebook code, and at this noise a glance keeps the code its noise-free reading has in all but a few cases (each
+  beam and angle falls into one code); the identifiers that read votes or whole readings do see the noise. ] else [#for u in settings { against_eig(u) }]
 
 #let sweep_levels = csv("results/comparison_beams_sweep.csv", row-type: dictionary).map(r => r.noise_scale).dedup()
 #if sweep_levels.len() >= 3 [#figure(image("figures/comparison_beams_sweep.png"), caption: [Where each strategy

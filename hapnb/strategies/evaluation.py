@@ -159,6 +159,15 @@ def evaluate(
     if groups is not None and n_hypotheses is not None:
         groups = np.asarray(groups)
         check_matching("groups", groups.size, n_hypotheses, "one per hypothesis")
+    identifier_actions = _n_actions_of(identifier)
+    if identifier_actions is not None and n_actions != identifier_actions:
+        raise ValueError(
+            f"n_actions is {n_actions}; the identifier's table has {identifier_actions} actions"
+        )
+    truths = list(truths)
+    if n_hypotheses is not None:
+        for truth in truths:
+            check_index("truth", truth, n_hypotheses, "a hypothesis of the identifier")
     trials = []
     for truth in truths:
         for _ in range(n_trials):
@@ -365,8 +374,11 @@ def exact_measure(labels: npt.ArrayLike) -> Measure:
         unchanged (a float or string label is not truncated to an int).
     """
     table = _check_labels(labels)
+    n_objects, n_poses = table.shape
 
     def measure(obj: int, pose: int) -> int:
+        check_index("obj", obj, n_objects, "a row of labels")
+        check_index("pose", pose, n_poses, "a column of labels")
         value = table[obj, pose]
         return value.item() if hasattr(value, "item") else value
 
@@ -446,7 +458,24 @@ _check_count = check_count
 _check_rng = check_rng
 
 
+def _n_actions_of(identifier: object) -> int | None:
+    """How many actions the identifier's table has (a label table's poses, a likelihood's
+    actions), or None when it does not say."""
+    labels = getattr(identifier, "labels", None)
+    if isinstance(labels, np.ndarray) and labels.ndim == 2:
+        return int(labels.shape[1])
+    likelihood = getattr(identifier, "likelihood", None)
+    if isinstance(likelihood, np.ndarray) and likelihood.ndim == 3:
+        return int(likelihood.shape[0])
+    return None
+
+
 def _check_policy(policy: object) -> Policy:
+    if isinstance(policy, type):
+        raise TypeError(
+            f"policy must be a policy object, not the class {policy.__name__}: make one first "
+            f"(e.g. {policy.__name__}(labels))"
+        )
     if not all(callable(getattr(policy, m, None)) for m in ("reset", "observe", "choose")):
         raise TypeError(
             "policy must be a policy object of hapnb.strategies.policies (e.g. "

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hapnb.checks import check_index, check_likelihood, check_matching, check_number
+from hapnb.strategies.gains import encode_labels
 from hapnb.strategies.protocols import Identifier
 
 __all__ = [
@@ -70,6 +71,7 @@ class EliminationIdentifier:
                 f"labels must be a non-empty 2-D (hypotheses x actions) table; "
                 f"got shape {self.labels.shape}"
             )
+        encode_labels(self.labels)  # refuses a missing (NaN or None) label: it would match nothing
         self.n_hypotheses = self.labels.shape[0]
         self.groups = check_groups(self.groups, self.n_hypotheses)
         self.reset()
@@ -78,6 +80,7 @@ class EliminationIdentifier:
         self.mask = np.ones(self.n_hypotheses, dtype=bool)
 
     def update(self, action: int, observation: int) -> None:
+        check_index("action", action, self.labels.shape[1], "the label table's poses")
         self.mask &= self.labels[:, action] == observation
 
     def belief(self) -> np.ndarray:
@@ -198,7 +201,7 @@ class BayesIdentifier(PosteriorStop):
         self.confidence = check_number(
             "confidence", self.confidence, low=0, high=1, low_open=True, high_open=True
         )
-        check_likelihood(self.likelihood)
+        self.likelihood = check_likelihood(self.likelihood)
         self.n_hypotheses = self.likelihood.shape[1]
         with np.errstate(divide="ignore"):  # an impossible observation has log P = -inf
             self._log_lik = np.log(self.likelihood)

@@ -52,9 +52,17 @@ def cost_table(cost: Callable[[int | None, int], float] | None, n_actions: int) 
         return np.ones((n_actions + 1, n_actions))
     if not callable(cost):
         raise TypeError(f"cost must be callable (previous, action) -> seconds; got {cost!r}")
-    table = np.array(
-        [[float(cost(p, a)) for a in range(n_actions)] for p in [None, *range(n_actions)]]
-    )
+
+    def one(p: int | None, a: int) -> float:
+        value = cost(p, a)
+        try:
+            return float(value)
+        except (TypeError, ValueError):
+            raise TypeError(
+                f"cost({p}, {a}) must return a number of seconds; got {value!r}"
+            ) from None
+
+    table = np.array([[one(p, a) for a in range(n_actions)] for p in [None, *range(n_actions)]])
     if not (np.isfinite(table) & (table > 0)).all():
         p, a = (int(i) for i in np.argwhere(~(np.isfinite(table) & (table > 0)))[0])
         raise ValueError(
@@ -89,6 +97,10 @@ class IGPolicy(Memoryless):
     labels: np.ndarray
     _chosen: Kept[int | None] = field(default_factory=Kept, init=False, repr=False, compare=False)
 
+    def __post_init__(self) -> None:
+        self.labels = np.asarray(self.labels)
+        encode_labels(self.labels)  # refuses a table that is not one
+
     def choose(
         self,
         identifier: Identifier,
@@ -97,6 +109,12 @@ class IGPolicy(Memoryless):
     ) -> int | None:
         candidates = np.asarray(identifier.candidates())
         mask = np.asarray(available, dtype=bool)
+        n_objects, n_poses = self.labels.shape
+        if candidates.size != n_objects or mask.size != n_poses:
+            raise ValueError(
+                f"IGPolicy's labels are {n_objects} objects x {n_poses} poses; the identifier "
+                f"holds {candidates.size} candidates and the loop offers {mask.size} actions"
+            )
         key = (candidates.tobytes(), candidates.dtype.char, mask.tobytes())
         return self._chosen.get(key, lambda: choose_pose_ig(self.labels, candidates, mask))
 
@@ -152,7 +170,7 @@ class EIGPolicy:
             self.labels = np.asarray(self.labels)
             encode_labels(self.labels)  # refuses a table that is not one
         if self.likelihood is not None:
-            check_likelihood(self.likelihood)
+            self.likelihood = check_likelihood(self.likelihood)
             self._gain = InformationGain(self.likelihood)
         if self.cost is not None:
             n_actions = (
@@ -230,7 +248,7 @@ class VariancePolicy:
     last: int | None = field(default=None, init=False)
 
     def __post_init__(self) -> None:
-        check_table("expected", self.expected, ndim=3)
+        self.expected = check_table("expected", self.expected, ndim=3)
 
     def reset(self) -> None:
         """Forget the last action."""
@@ -242,8 +260,14 @@ class VariancePolicy:
 
     def information(self, identifier: Identifier) -> np.ndarray:
         """I_a (eq. 3) of every action over the identifier's current candidates."""
-        cands = np.flatnonzero(identifier.candidates())
-        return self.expected[cands].var(axis=0).sum(axis=-1)
+        mask = np.asarray(identifier.candidates())
+        check_matching(
+            "the identifier's candidates",
+            mask.size,
+            self.expected.shape[0],
+            "one per hypothesis of expected",
+        )
+        return self.expected[np.flatnonzero(mask)].var(axis=0).sum(axis=-1)
 
     def choose(
         self,
