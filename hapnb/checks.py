@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numbers
 import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -228,7 +229,9 @@ def check_output_path(path: object, name: str = "out") -> Path:
     """A file path whose folder exists or can be made and is writable, before any work.
 
     A missing folder is fine when its nearest existing ancestor is a writable folder
-    (the writers of :mod:`hapnb.results` make it); nothing is created or written here.
+    (the writers of :mod:`hapnb.results` make it). Whether it is writable is tried, with a
+    temporary file made and removed at once in that folder: ``os.access`` says yes to the
+    root user on a read-only file system, and a long run would fail only at its end.
     """
     if not isinstance(path, str | os.PathLike):
         raise TypeError(f"{name} must be a path (str or Path); got {show(path)}")
@@ -243,4 +246,12 @@ def check_output_path(path: object, name: str = "out") -> Path:
         raise ValueError(f"{name} {str(out)!r} cannot be written: {str(existing)!r} is a file")
     if not os.access(existing, os.W_OK | os.X_OK):
         raise ValueError(f"{name} {str(out)!r} cannot be written: {str(existing)!r} is read-only")
+    try:
+        with tempfile.TemporaryFile(dir=existing):
+            pass
+    except OSError as err:
+        raise ValueError(
+            f"{name} {str(out)!r} cannot be written: a file cannot be made in "
+            f"{str(existing)!r} ({err.strerror})"
+        ) from None
     return out

@@ -31,6 +31,7 @@ import argparse
 import ast
 import difflib
 import json
+import math
 import multiprocessing
 import os
 import re
@@ -279,6 +280,22 @@ def _missing_input(run: NotebookRun, declared: str, path: Path) -> MissingFileEr
     return MissingFileError(f"{run.name} needs {path}, which does not exist{made}")
 
 
+def _check_given_input(paths: ProjectPaths, run: NotebookRun, parameter: str, value: Any) -> None:
+    """The file a ``-p`` parameter names exists where the notebook will look for it.
+
+    Relative paths are looked for as :meth:`hapnb.paths.ProjectPaths.find_input` does in
+    the kernel, whose working directory is ``notebooks/``: there, then under the root.
+    """
+    path = Path(str(value)).expanduser()
+    candidates = [path] if path.is_absolute() else [paths.notebooks / path, paths.root / path]
+    if not any(c.is_file() for c in candidates):
+        looked = " and ".join(str(c) for c in candidates)
+        raise MissingFileError(
+            f"-p {parameter} {str(value)!r}: {run.name} reads it, and there is no such file "
+            f"(looked in {looked})"
+        )
+
+
 def select_notebooks(only: Iterable[str] | None) -> list[NotebookRun]:
     """The runs named by ``only`` (all by default), in pipeline order.
 
@@ -377,14 +394,23 @@ def convert_parameter(
             raise ValueError(f"{where}, and {text!r} is not an integer")
         if (name == "seed" or name.endswith("_seed")) and value < 0:
             raise ValueError(f"{where}; a seed must be >= 0, got {value}")
-        if name.startswith("n_") and value < 1:
-            raise ValueError(f"{where}; a count must be >= 1, got {value}")
+        # A count is >= 1; one whose declared default is 0 takes 0 as "choose it" (n_clusters).
+        lowest = 0 if default is not None and default.strip() == "0" else 1
+        if _is_count(name) and value < lowest:
+            raise ValueError(f"{where}; a count must be >= {lowest}, got {value}")
         return value
     if kind == "float":
         try:
-            return float(text)
+            value = float(text)
         except ValueError:
             raise ValueError(f"{where}, and {text!r} is not a number") from None
+        if not math.isfinite(value):
+            raise ValueError(f"{where}, and {text!r} is not a finite number")
+        if name == "confidence" and not 0.0 < value < 1.0:
+            raise ValueError(f"{where}; a confidence must lie between 0 and 1, got {value}")
+        if name.endswith("_share") and not 0.0 <= value <= 1.0:
+            raise ValueError(f"{where}; a share must lie in [0, 1], got {value}")
+        return value
     if kind == "bool":
         lowered = text.strip().lower()
         if lowered in ("true", "1", "yes"):
@@ -406,7 +432,24 @@ def convert_parameter(
         for k, item in enumerate(value):
             if not isinstance(item, wanted) or (isinstance(item, bool) and bool not in wanted):
                 raise ValueError(f"{where}, and entry {k + 1} ({item!r}) is not a {entry}")
+            if entry in ("int", "float") and not (
+                math.isfinite(item) and (item >= 0 or not _is_level(name))
+            ):
+                raise ValueError(
+                    f"{where}, and entry {k + 1} ({item!r}) is not a finite"
+                    + (" level >= 0" if _is_level(name) else " number")
+                )
     return value
+
+
+def _is_count(name: str) -> bool:
+    """Whether an int parameter counts something (trials, repeats, a bank's grasps, K)."""
+    return name.startswith("n_") or name.endswith("_size") or name in ("repeats", "k_max")
+
+
+def _is_level(name: str) -> bool:
+    """Whether a list parameter holds noise levels or scales (each >= 0)."""
+    return name.endswith(("_levels", "_scales"))
 
 
 def _entry_kind(default: str | None) -> str | None:
@@ -606,6 +649,9 @@ def run_notebooks(
             if name in declared
         }
         used |= set(typed)
+        for parameter in run.input_parameters:  # a file named on the command line: found now
+            if parameter in typed:
+                _check_given_input(paths, run, parameter, typed[parameter])
         values = {
             **{k: v for k, v in common.items() if k in declared},
             **run.parameters,

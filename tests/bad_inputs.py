@@ -72,6 +72,8 @@ def classify(case: Case, tmp: Path) -> tuple[str, str]:
             return "silent", "exit 0"
         return _named(case, message, "SystemExit")
     except _clear_kinds() as exc:
+        if case.check is not None:  # a valid input must give its answer, not an error
+            return "raw", f"refused a valid input: {type(exc).__name__}: {str(exc)[:160]}"
         return _named(case, str(exc), type(exc).__name__)
     except BaseException as exc:  # noqa: BLE001 - classifying every outcome is the point
         return "raw", f"{type(exc).__name__}: {str(exc)[:160]}"
@@ -1349,6 +1351,227 @@ def _reading_cases() -> list[Case]:
     ]
 
 
+def _sim(**kw: Any) -> Any:
+    from hapnb.sim import simulate_grasps
+
+    args = {"objects": [1], "poses": [1], "cache": False, **kw}
+    return simulate_grasps(args.pop("catalogue", "xia2021-objects"), "reflex-takktile", **args)
+
+
+def _angles(values: list[Any]) -> Any:
+    from hapnb.io.schema import validate_grasp_frame
+
+    g = _grasps()
+    return validate_grasp_frame(g.assign(angle=(values * len(g))[: len(g)]))
+
+
+def _evaluate(**kw: Any) -> Any:
+    from hapnb.strategies.evaluation import evaluate, exact_measure
+    from hapnb.strategies.identifiers import EliminationIdentifier
+    from hapnb.strategies.policies import IGPolicy
+
+    labels = np.array([[0, 1, 2], [1, 1, 0], [2, 0, 0]])
+    args = {"truths": [0, 1, 2], "n_actions": 3, "budget": 3, **kw}
+    return evaluate(
+        EliminationIdentifier(labels),
+        IGPolicy(labels),
+        exact_measure(labels),
+        rng=np.random.default_rng(0),
+        **args,
+    )
+
+
+def _second_review_cases() -> list[Case]:
+    """Inputs an independent review tried that got raw tracebacks or silent results."""
+    from hapnb.io.grasp_tables import load_grasp_table
+    from hapnb.io.schema import validate_grasp_frame
+    from hapnb.strategies.evaluation import exact_measure
+    from hapnb.strategies.identifiers import BayesIdentifier, EliminationIdentifier
+    from hapnb.strategies.policies import EIGPolicy, IGPolicy, VariancePolicy
+
+    labels = np.array([[0, 1, 2], [1, 1, 0], [2, 0, 0]])
+    return [
+        Case("load-path-none", lambda t: load_grasp_table(None), ("path", "None"), new=True),
+        Case(
+            "load-unknown-encoding",
+            lambda t: _load(t, _grasps(), encoding="nope-enc"),
+            ("encoding", "nope-enc"),
+            new=True,
+        ),
+        Case(
+            "validate-a-list",
+            lambda t: validate_grasp_frame([[1, 2, 3]]),
+            ("DataFrame", "list"),
+            new=True,
+        ),
+        Case("angle-in-text", lambda t: _angles(["abc"]), ("angle", "abc"), new=True),
+        Case("angle-of-720", lambda t: _angles([720.0]), ("angle", "720", "degrees"), new=True),
+        Case(
+            "identify-no-grasps",
+            lambda t: _identify_object(0),
+            ("no grasp",),
+            new=True,
+        ),
+        Case(
+            "identify-confidence-text",
+            lambda t: _identify_object(2, confidence="x"),
+            ("confidence", "'x'"),
+            new=True,
+        ),
+        Case(
+            "held-out-strategy-as-text",
+            lambda t: _held_out_table(strategies="bayes+eig"),
+            check=lambda r: set(r[0]["strategy"]) == {"bayes+eig"},
+            new=True,
+        ),
+        Case(
+            "held-out-an-int",
+            lambda t: _held_out_table(held_out=3),
+            ("held_out", "3"),
+            new=True,
+        ),
+        Case(
+            "held-out-an-array-table",
+            lambda t: _held_out_table(table=_grasps(n_trials=3).to_numpy()),
+            ("DataFrame", "ndarray"),
+            new=True,
+        ),
+        Case(
+            "elimination-nan-label",
+            lambda t: EliminationIdentifier(np.array([[0.0, np.nan], [1.0, 0.0]])),
+            ("missing",),
+            new=True,
+        ),
+        Case(
+            "elimination-action-out-of-table",
+            lambda t: EliminationIdentifier(labels).update(99, 0),
+            ("action", "99", "0..2"),
+            new=True,
+        ),
+        Case(
+            "bayes-nested-list",
+            lambda t: BayesIdentifier(_lik(n_obs=3).tolist()).update(0, 0),
+            check=lambda r: r is None,
+            new=True,
+        ),
+        Case(
+            "eig-likelihood-list",
+            lambda t: EIGPolicy(likelihood=_lik(n_obs=3).tolist()).choose(
+                _bayes(), np.ones(2, bool), np.random.default_rng(0)
+            ),
+            check=lambda r: r == 0,
+            new=True,
+        ),  # action 0 separates the three hypotheses; action 1 tells nothing
+        Case(
+            "variance-expected-list",
+            lambda t: VariancePolicy(np.arange(12.0).reshape(3, 2, 2).tolist()).choose(
+                EliminationIdentifier(np.zeros((3, 2), int)),
+                np.ones(2, bool),
+                np.random.default_rng(0),
+            ),
+            check=lambda r: r == 0,
+            new=True,
+        ),  # both actions' readings spread alike: the tie goes to the lowest
+        Case(
+            "variance-other-hypotheses",
+            lambda t: VariancePolicy(np.zeros((5, 3, 2))).choose(
+                EliminationIdentifier(labels), np.ones(3, bool), np.random.default_rng(0)
+            ),
+            ("candidates", "5"),
+            new=True,
+        ),
+        Case(
+            "ig-other-poses",
+            lambda t: IGPolicy(labels[:, :2]).choose(
+                EliminationIdentifier(labels), np.ones(3, bool), np.random.default_rng(0)
+            ),
+            ("IGPolicy", "2 poses", "3 actions"),
+            new=True,
+        ),
+        Case(
+            "eig-cost-text",
+            lambda t: EIGPolicy(likelihood=_lik(n_obs=3), cost=lambda p, a: "x"),
+            ("cost", "'x'"),
+            new=True,
+        ),
+        Case("evaluate-unknown-truth", lambda t: _evaluate(truths=[99]), ("truth", "99"), new=True),
+        Case(
+            "evaluate-more-actions",
+            lambda t: _evaluate(n_actions=20),
+            ("n_actions", "20", "3 actions"),
+            new=True,
+        ),
+        Case(
+            "identify-policy-class",
+            lambda t: _identify_with(IGPolicy),
+            ("class", "IGPolicy"),
+            new=True,
+        ),
+        Case(
+            "exact-measure-negative-row",
+            lambda t: exact_measure(labels)(-1, 0),
+            ("obj", "-1"),
+            new=True,
+        ),
+        Case("sim-threads-negative", lambda t: _sim(n_threads=-1), ("n_threads", "-1"), new=True),
+        Case("sim-threads-text", lambda t: _sim(n_threads="2"), ("n_threads", "'2'"), new=True),
+        Case("sim-threads-zero", lambda t: _sim(n_threads=0), ("n_threads", "0"), new=True),
+        Case("sim-threads-fraction", lambda t: _sim(n_threads=1.5), ("n_threads", "1.5"), new=True),
+        Case("sim-object-twice", lambda t: _sim(objects=[1, 1]), ("objects", "more than once")),
+        Case("sim-object-bool", lambda t: _sim(objects=[True]), ("objects", "bool"), new=True),
+        Case("sim-objects-an-int", lambda t: _sim(objects=1), ("objects", "list"), new=True),
+        Case("sim-catalogue-none", lambda t: _sim(catalogue=None), ("catalogue", "None"), new=True),
+        Case(
+            "cli-repeats-zero",
+            _cli("--only", "04-simulator.ipynb", "-p", "repeats", "0"),
+            ("repeats", "count"),
+        ),
+        Case(
+            "cli-share-nan",
+            _cli("--only", "05-scenario2-uncertainty.ipynb", "-p", "max_noise_share", "nan"),
+            ("max_noise_share", "finite"),
+        ),
+        Case(
+            "cli-confidence-above-one",
+            _cli("--only", "06-your-own-data.ipynb", "-p", "confidence", "1.5"),
+            ("confidence", "between 0 and 1"),
+        ),
+        Case(
+            "cli-negative-noise-scale",
+            _cli("--only", "09-comparison-beams.ipynb", "-p", "noise_scales", "[-1.0]"),
+            ("noise_scales", "-1.0"),
+        ),
+        Case(
+            "cli-missing-data-file",
+            _cli("--only", "06-your-own-data.ipynb", "-p", "data_path", "/nonexistent/x.csv"),
+            ("data_path", "/nonexistent/x.csv", "no such file"),
+            new=True,
+        ),
+    ]
+
+
+def _identify_object(n_grasps: int, **kw: Any) -> Any:
+    from hapnb.strategies.descriptions import identify_object
+
+    describer, _, test = _fitted()
+    one = test[test["object"] == test["object"].iloc[0]].iloc[:n_grasps]
+    return identify_object(describer, one, **kw)
+
+
+def _held_out_table(table: Any = None, **kw: Any) -> Any:
+    from hapnb.strategies.descriptions import held_out_identification
+
+    grasps = _grasps(n_trials=3) if table is None else table
+    return held_out_identification(_describer(n_clusters=6), grasps, **kw)
+
+
+def _identify_with(policy: Any) -> Any:
+    from hapnb.strategies.evaluation import exact_measure, identify
+
+    labels = np.array([[0, 1], [1, 0]])
+    return identify(labels, 0, exact_measure(labels), policy, np.random.default_rng(0))
+
+
 def all_cases() -> list[Case]:
     """Every case of the table."""
     return [
@@ -1367,4 +1590,5 @@ def all_cases() -> list[Case]:
         *_file_cases(),
         *_catalogue_cases(),
         *_reading_cases(),
+        *_second_review_cases(),
     ]

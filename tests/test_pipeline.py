@@ -210,3 +210,22 @@ def test_kernels_get_one_thread_per_numerical_library_unless_told(monkeypatch):
     monkeypatch.setenv("MKL_NUM_THREADS", "3")
     pipeline._execute("in.ipynb", "out.ipynb", {}, ".", False)
     assert seen == {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "3"}
+
+
+def test_a_count_whose_default_is_zero_takes_zero_and_others_do_not():
+    # Notebook 06 declares n_clusters: int = 0 ("0 chooses K by the elbow method") and
+    # k_max: int = 0 (the describer's default range); a count declared as 10 needs >= 1.
+    from hapnb.pipeline import convert_parameter
+
+    assert convert_parameter("n_clusters", "0", "int", "06", default="0") == 0
+    assert convert_parameter("k_max", "0", "int", "06", default="0") == 0
+    with pytest.raises(ValueError, match="a count must be >= 0, got -1"):
+        convert_parameter("n_clusters", "-1", "int", "06", default="0")
+    with pytest.raises(ValueError, match="a count must be >= 1, got 0"):
+        convert_parameter("repeats", "0", "int", "04", default="10")
+    with pytest.raises(ValueError, match="a share must lie in"):
+        convert_parameter("max_noise_share", "1.5", "float", "05", default="0.5")
+    assert convert_parameter("noise_scales", "[0.0, 2.5]", "list", "09", default="[1.0]") == [
+        0.0,
+        2.5,
+    ]

@@ -14,9 +14,11 @@ written.
 
 from __future__ import annotations
 
+import codecs
 import contextlib
 import csv
 import numbers
+import os
 import re
 import warnings
 from collections.abc import Iterator, Sequence
@@ -214,6 +216,16 @@ def load_grasp_table(
         ``trial``, or any schema problem, with a message that names it (see
         :func:`hapnb.io.schema.validate_grasp_frame`).
     """
+    if not isinstance(path, str | os.PathLike):
+        raise TypeError(f"path must be a file path (str or Path); got {path!r}")
+    if not isinstance(encoding, str):
+        raise TypeError(f"encoding must be a codec name (str), e.g. 'utf-8'; got {encoding!r}")
+    try:
+        codecs.lookup(encoding)
+    except LookupError:
+        raise ValueError(
+            f"encoding {encoding!r} is not a text encoding Python knows (e.g. 'utf-8', 'latin-1')"
+        ) from None
     path = Path(path)
     if path.is_dir():
         raise FileNotFoundError(f"grasp table {str(path)!r} is a folder, not a file")

@@ -77,6 +77,11 @@ def validate_grasp_frame(
         or has a pose the others lack, or a single trial where repeats are
         needed.
     """
+    if frame is not None and not isinstance(frame, pd.DataFrame):
+        raise TypeError(
+            f"the grasp table must be a pandas DataFrame; got {type(frame).__name__} "
+            "(load a file with hapnb.io.load_grasp_table)"
+        )
     if frame is None or len(frame) == 0:
         raise ValueError("the grasp table is empty: it has no rows")
     missing = [c for c in ID_COLUMNS if c not in frame.columns]
@@ -115,6 +120,22 @@ def validate_grasp_frame(
             )
         if not np.isfinite(values.to_numpy(dtype=float)).all():
             raise ValueError(f"sensor column {_show(col)} has an infinite value")
+    for col in (c for c in POSE_COLUMNS if c in frame.columns):
+        values = pd.to_numeric(frame[col], errors="coerce")
+        bad = values.isna() | ~np.isfinite(values.fillna(0.0).to_numpy(dtype=float))
+        if bad.any() or pd.api.types.is_bool_dtype(frame[col]):
+            row = frame.index[bad.to_numpy()][0] if bad.any() else frame.index[0]
+            unit = "mm" if col == "height" else "degrees"
+            raise ValueError(
+                f"pose column {col!r} must hold finite numbers ({unit}): value "
+                f"{frame.loc[row, col]!r} in row {row}"
+            )
+        if col == "angle" and (values.abs() > 360.0).any():
+            row = frame.index[(values.abs() > 360.0).to_numpy()][0]
+            raise ValueError(
+                f"pose column 'angle' must be in degrees within -360..360: value "
+                f"{frame.loc[row, col]!r} in row {row}"
+            )
     for col in ID_COLUMNS:
         if frame[col].isna().any():
             row = frame.index[frame[col].isna().to_numpy()][0]

@@ -171,7 +171,10 @@ def main(argv: Sequence[str] | None = None) -> None:
             _hand(args.force_limit, args.timestep)
         except ValueError as err:
             parser.error(f"--timestep: {err}")
-    paths = ProjectPaths.discover(args.root)
+    try:
+        paths = ProjectPaths.discover(args.root)
+    except (FileNotFoundError, ValueError) as err:
+        parser.error(f"--root: {err}")
     table = prediction_spread(range(args.realisations), paths, args.force_limit, args.timestep)
     print(table.round(4).to_string(index=False))
     summary = table[["elbow_k", "k_used", "correct", "mean_grasps"]].agg(

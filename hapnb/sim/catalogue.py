@@ -16,6 +16,7 @@ stiffness in kPa) and ``[[objects]]``, each with one section per height.
 from __future__ import annotations
 
 import math
+import os
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -109,6 +110,8 @@ class Catalogue:
 
     def object(self, object_id: Any) -> CatalogueObject:
         """The object with this id; ``ValueError`` naming it if there is none."""
+        if isinstance(object_id, bool | np.bool_):
+            raise TypeError(f"an object id is expected, not the bool {object_id!r}")
         for obj in self.objects:
             if obj.id == object_id or str(obj.id) == str(object_id):
                 return obj
@@ -119,6 +122,8 @@ class Catalogue:
 
     def pose(self, pose_id: Any) -> Pose:
         """The pose with this id; ``ValueError`` naming it if there is none."""
+        if isinstance(pose_id, bool | np.bool_):
+            raise TypeError(f"a pose id is expected, not the bool {pose_id!r}")
         for pose in self.poses:
             if pose.id == pose_id or (isinstance(pose_id, int | float) and pose.id == pose_id):
                 return pose
@@ -311,6 +316,11 @@ def load_catalogue(catalogue: str | Path | Catalogue) -> Catalogue:
     """
     if isinstance(catalogue, Catalogue):
         return catalogue
+    if not isinstance(catalogue, str | os.PathLike):
+        raise TypeError(
+            f"catalogue must be a catalogue's name {sorted(CATALOGUES)}, a TOML path or a "
+            f"loaded Catalogue; got {catalogue!r}"
+        )
     if isinstance(catalogue, str) and catalogue in CATALOGUES:
         text = resources.files("hapnb.sim.catalogues").joinpath(CATALOGUES[catalogue]).read_text()
     else:

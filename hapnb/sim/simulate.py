@@ -38,6 +38,8 @@ import pandas as pd
 from scipy.special import erf as _erf
 from tqdm.auto import tqdm
 
+from hapnb.checks import check_int
+
 from . import cache as _cache
 from .catalogue import Catalogue, load_catalogue
 from .hand_names import get_hand
@@ -206,6 +208,17 @@ def _standoff(
         else:
             out[i] = max_steps * step_mm
     return out
+
+
+def _check_ids(name: str, ids: object) -> None:
+    """``objects`` or ``poses`` of :func:`simulate_grasps`: None, or a list of ids (no bools)."""
+    if ids is None:
+        return
+    if isinstance(ids, str | bytes) or not isinstance(ids, Sequence | np.ndarray):
+        raise TypeError(f"{name} must be a list of ids, e.g. [1, 2]; got {ids!r}")
+    for i in ids:
+        if isinstance(i, bool | np.bool_):
+            raise TypeError(f"{name} holds {i!r}: an id, not a bool, is expected")
 
 
 def _n_threads() -> int:
@@ -720,9 +733,21 @@ def simulate_grasps(
         raise TypeError(f"seed must be an int or a numpy Generator; got {type(seed).__name__}")
     if isinstance(seed, int | np.integer) and seed < 0:
         raise ValueError(f"seed must be >= 0; got {seed!r}")
+    if n_threads is not None:
+        check_int("n_threads", n_threads, low=1)
+    for name, ids in (("objects", objects), ("poses", poses)):
+        _check_ids(name, ids)
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     chosen_objects = [cat.object(o) for o in (cat.object_ids if objects is None else objects)]
     chosen_poses = [cat.pose(p) for p in ([p.id for p in cat.poses] if poses is None else poses)]
+    for name, chosen in (("objects", chosen_objects), ("poses", chosen_poses)):
+        ids = [c.id for c in chosen]
+        twice = sorted({str(i) for i in ids if ids.count(i) > 1})
+        if twice:
+            raise ValueError(
+                f"{name} lists {twice} more than once: each (object, pose, trial) is one grasp; "
+                "ask for more repeats instead"
+            )
     if not chosen_objects or not chosen_poses:
         raise ValueError("nothing to simulate: the object or pose list is empty")
 

@@ -70,6 +70,7 @@ from sklearn.preprocessing import MinMaxScaler
 from sklearn.utils.validation import check_is_fitted
 from tqdm.auto import tqdm
 
+from hapnb.checks import check_number
 from hapnb.io.grasp_tables import (
     held_out_trials,
     leave_one_trial_out,
@@ -639,6 +640,8 @@ def _one_grasp_per_pose(
     poses = list(describer.descriptions_.columns)
     if "pose" not in grasps.columns:
         raise ValueError(f"{what} have no 'pose' column")
+    if len(grasps) == 0:
+        raise ValueError(f"{what} hold no grasp: at least one grasp of the object is needed")
     unknown = [p for p in pd.unique(grasps["pose"]) if p not in poses]
     if unknown:
         raise ValueError(f"{what}: pose {_show(unknown[0])} was not in the fitted table {poses}")
@@ -656,6 +659,11 @@ def _one_grasp_per_pose(
 def _strategy_parts(
     describer: GraspDescriber, strategy: str, confidence: float, alpha: float | None
 ) -> tuple[Any, Any]:
+    # Checked for every strategy, the elimination too (which stops at one candidate and
+    # does not read it), so that a bad value is never silently ignored.
+    confidence = check_number(
+        "confidence", confidence, low=0, high=1, low_open=True, high_open=True
+    )
     if strategy == "elimination+ig":
         labels = describer.descriptions_.to_numpy()
         return EliminationIdentifier(labels), IGPolicy(labels)
@@ -938,8 +946,19 @@ def held_out_identification(
     fitted : GraspDescriber
         The describer of the first (or only) fit, for the diagnostics.
     """
+    if not isinstance(grasps, pd.DataFrame):
+        raise TypeError(
+            f"grasps must be a DataFrame (hapnb.io.load_grasp_table); got {type(grasps).__name__}"
+        )
+    if isinstance(strategies, str):
+        strategies = [strategies]  # one strategy named alone, not its letters
     for s in strategies:
         _check_strategy(s)
+    if not isinstance(held_out, str | Sequence | np.ndarray):
+        raise TypeError(
+            "held_out must be 'last', 'leave-one-out' or a list of trial ids; "
+            f"got {held_out!r} ({type(held_out).__name__})"
+        )
     spec = held_out
     if isinstance(spec, str):
         spec = held_out_trials(spec, grasps["trial"])
