@@ -711,8 +711,11 @@ def simulate_grasps(
     Raises
     ------
     ValueError
-        For an unknown catalogue, hand, object or pose, a negative noise level or
-        ``repeats`` below 1.
+        For an unknown catalogue, hand, object or pose, an object or pose listed twice, a
+        negative noise level, ``repeats`` below 1 or ``n_threads`` below 1.
+    TypeError
+        For a catalogue that is no name, path or Catalogue, ``objects`` or ``poses`` that
+        are not lists of ids (or hold a bool), or an ``n_threads`` that is no integer.
 
     Examples
     --------
