@@ -333,10 +333,21 @@ def test_the_template_is_told_where_notebook_05_wrote_unless_p_says_otherwise(
     pipeline.run_notebooks(paths, only=["06-your-own-data.ipynb"], **dirs)
     assert ran[-1][1]["data_path"] == str(tmp_path / "processed" / "xia2021_simulated_grasps.csv")
     (tmp_path / "processed" / "xia2021_simulated_grasps.csv").unlink()
+    mine = tmp_path / "mine.csv"
+    mine.write_text("x\n")
     pipeline.run_notebooks(
-        paths, only=["06-your-own-data.ipynb"], parameters={"data_path": "mine.csv"}, **dirs
+        paths, only=["06-your-own-data.ipynb"], parameters={"data_path": str(mine)}, **dirs
     )  # no longer needs 05's file
-    assert ran[-1][1]["data_path"] == "mine.csv"
+    assert ran[-1][1]["data_path"] == str(mine)
+    # A file named with -p that is nowhere the notebook looks is refused before it runs.
+    n_runs = len(ran)
+    with pytest.raises(
+        pipeline.MissingFileError, match=r"-p data_path 'absent\.csv'.*no such file"
+    ):
+        pipeline.run_notebooks(
+            paths, only=["06-your-own-data.ipynb"], parameters={"data_path": "absent.csv"}, **dirs
+        )
+    assert len(ran) == n_runs
 
 
 def test_a_notebook_that_does_not_write_its_outputs_fails(paths, tmp_path, monkeypatch):
