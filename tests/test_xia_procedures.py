@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from types import SimpleNamespace
 
 import numpy as np
@@ -122,6 +123,11 @@ def test_scenario2_summary_by_hand():
     assert summary["mean_grasps_not_round"] == 5.0
     assert summary["correct_not_round"] == pytest.approx(0.625)
     assert summary["gave_up_trials"] == 1
+    # One round object: its group has no spread, so the difference (5 - 2 = 3 grasps;
+    # 0.625 - 1 = -0.375 correct) comes without an interval, as null (NaN is not JSON).
+    assert summary["grasps_not_round_minus_round"] == [3.0, None, None]
+    assert summary["correct_round_minus_not_round"] == [pytest.approx(0.375), None, None]
+    json.loads(json.dumps(summary), parse_constant=lambda c: pytest.fail(f"{c} in the JSON"))
 
 
 def test_scenario2_starting_at_a_fixed_pose_by_hand():

@@ -20,6 +20,7 @@ sample of fresh grasps; across attempts they share the bank.
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -305,7 +306,8 @@ def scenario2_summary(
     -------
     dict
         ``grasps_not_round_minus_round`` and ``correct_round_minus_not_round`` hold
-        (difference, low, high) over objects (:func:`hapnb.stats.mean_difference_interval`).
+        (difference, low, high) over objects (:func:`hapnb.stats.mean_difference_interval`),
+        None where a group has too few objects for it.
     """
     paper = _paper_scenario2()
     eff = efficiency.set_index("object")
@@ -336,12 +338,17 @@ def scenario2_summary(
         "mean_grasps_not_round": float(eff.loc[~is_round.to_numpy(), "mean_grasps"].mean()),
         "correct_round": float(acc.loc[is_round.to_numpy(), "correct"].mean()),
         "correct_not_round": float(acc.loc[~is_round.to_numpy(), "correct"].mean()),
-        "grasps_not_round_minus_round": list(grasps_gap),
-        "correct_round_minus_not_round": list(correct_gap),
+        "grasps_not_round_minus_round": _finite_or_none(grasps_gap),
+        "correct_round_minus_not_round": _finite_or_none(correct_gap),
         "paper_mean_grasps": paper["mean_grasps"],
         "paper_mean_grasps_without": paper["mean_grasps_without"],
         "gave_up_trials": int(eff["gave_up"].sum()),
     }
+
+
+def _finite_or_none(values: tuple[float, ...]) -> list[float | None]:
+    """The values with NaN as None (null in the JSON the report reads; NaN is not JSON)."""
+    return [None if math.isnan(v) else v for v in values]
 
 
 def _plain(value: Any) -> Any:
