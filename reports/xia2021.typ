@@ -325,13 +325,12 @@ ticks: median). Simulated data.])
 
 #let gg = s2.grasps_not_round_minus_round
 #let cg = s2.correct_round_minus_not_round
-#let gap_words(g, more, fewer) = if g.at(1) == none [no interval: too few objects in a group] else if g.at(1) > 0 [#more] else if g.at(2) < 0 [#fewer] else [no clear difference]
-#let num(x, f) = if x == none [—] else [#f(x)]
+#let gap_words(g, more, fewer) = if g.at(1) == none [no interval, too few objects in a group] else if g.at(1) > 0 [#more] else if g.at(2) < 0 [#fewer] else [no clear difference]
 *What agrees.* On average #r2(s2.mean_grasps_round) grasps for the round objects against
-#r2(s2.mean_grasps_not_round) for the others (the others' mean less the round ones' #num(gg.at(0), r2), 95% interval
-#num(gg.at(1), r2)–#num(gg.at(2), r2) over objects: #gap_words(gg, [the edged objects need more], [the edged objects need fewer])),
-and #pct(s2.correct_round) against #pct(s2.correct_not_round) correct (difference #num(cg.at(0), x => r1(100 * x)) percentage points,
-#num(cg.at(1), x => r1(100 * x))–#num(cg.at(2), x => r1(100 * x)): #gap_words(cg, [the round objects are identified more often], [the round objects are identified less often])).
+#r2(s2.mean_grasps_not_round) for the others (the others' mean less the round ones' #r2(gg.at(0))#if gg.at(1) != none [, 95% interval
+#r2(gg.at(1))–#r2(gg.at(2)) over objects]: #gap_words(gg, [the edged objects need more], [the edged objects need fewer])),
+and #pct(s2.correct_round) against #pct(s2.correct_not_round) correct (difference #r1(100 * cg.at(0)) percentage points#if cg.at(1) != none [,
+#r1(100 * cg.at(1))–#r1(100 * cg.at(2))]: #gap_words(cg, [the round objects are identified more often], [the round objects are identified less often])).
 #if gg.at(1) != none and cg.at(1) != none and gg.at(1) > 0 and cg.at(1) > 0 [As in the paper, round objects shrug off the orientation error and objects with
 sharp, angular features do not.] else [The paper's finding, that round objects shrug off the orientation error and
 objects with sharp, angular features do not, is not shown at this interval.] The reason is the one the paper gives: turning an edge by up to #(s2.orientation_error)° moves its contact onto other
