@@ -71,9 +71,9 @@ class ProjectPaths:
         path = Path(path).expanduser()
         return path if path.is_absolute() else self.root / path
 
-    def find_input(self, path: str | Path) -> Path:
+    def find_input(self, path: str | Path, *, cwd: str | Path | None = None) -> Path:
         """An input file: absolute as given; relative ones against the working
-        directory first, then the project root.
+        directory first (``cwd``, the process's by default), then the project root.
 
         Raises
         ------
@@ -81,7 +81,8 @@ class ProjectPaths:
             If the file is in neither place, naming both.
         """
         path = Path(path).expanduser()
-        candidates = [path] if path.is_absolute() else [Path.cwd() / path, self.root / path]
+        first = Path.cwd() if cwd is None else Path(cwd)
+        candidates = [path] if path.is_absolute() else [first / path, self.root / path]
         for candidate in candidates:
             if candidate.is_file():
                 return candidate

@@ -281,19 +281,16 @@ def _missing_input(run: NotebookRun, declared: str, path: Path) -> MissingFileEr
 
 
 def _check_given_input(paths: ProjectPaths, run: NotebookRun, parameter: str, value: Any) -> None:
-    """The file a ``-p`` parameter names exists where the notebook will look for it.
-
-    Relative paths are looked for as :meth:`hapnb.paths.ProjectPaths.find_input` does in
-    the kernel, whose working directory is ``notebooks/``: there, then under the root.
+    """The file a ``-p`` parameter names exists where the notebook will look for it:
+    :meth:`hapnb.paths.ProjectPaths.find_input` from the kernel's working directory,
+    ``notebooks/``.
     """
-    path = Path(str(value)).expanduser()
-    candidates = [path] if path.is_absolute() else [paths.notebooks / path, paths.root / path]
-    if not any(c.is_file() for c in candidates):
-        looked = " and ".join(str(c) for c in candidates)
+    try:
+        paths.find_input(str(value), cwd=paths.notebooks)
+    except FileNotFoundError as err:
         raise MissingFileError(
-            f"-p {parameter} {str(value)!r}: {run.name} reads it, and there is no such file "
-            f"(looked in {looked})"
-        )
+            f"-p {parameter} {str(value)!r}: {run.name} reads it, and there is no such file ({err})"
+        ) from None
 
 
 def select_notebooks(only: Iterable[str] | None) -> list[NotebookRun]:

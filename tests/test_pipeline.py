@@ -127,6 +127,11 @@ def test_project_paths_resolve_against_the_root_from_anywhere(paths, tmp_path, m
     assert found.find_input("data/external/xia2021_table1_labels.csv").is_file()
     with pytest.raises(FileNotFoundError, match="looked in"):
         found.find_input("nowhere.csv")
+    # Another working directory (a notebook kernel's) is looked in first.
+    (tmp_path / "mine.csv").write_text("x\n")
+    assert found.find_input("mine.csv", cwd=tmp_path) == tmp_path / "mine.csv"
+    with pytest.raises(FileNotFoundError, match=r"mine\.csv"):
+        found.find_input("mine.csv")  # not in notebooks/ nor at the root
 
 
 def test_result_files_are_readable_by_others(tmp_path):
