@@ -74,8 +74,6 @@ __all__ = [
 
 #: Simulation time step of a hand that sets none (``Hand.timestep``), s.
 DT = DEFAULT_TIMESTEP
-#: Contact time constant of the pad on a rigid body at that step (2 x DT), s.
-T_RIGID = 2 * DT
 #: Stiffness (kPa) above which a pair counts as rigid (the skin's own, as for the ReFlex).
 E_RIGID = 1000.0
 #: Longest contact time constant (the softest pair), s.
@@ -147,6 +145,10 @@ def rigid_time(dt: float = DT) -> float:
     (0.008, 0.004)
     """
     return 2.0 * dt
+
+
+#: Contact time constant of the pad on a rigid body at the default step, s.
+T_RIGID = rigid_time(DT)
 
 
 def gear_solref(dt: float = DT) -> tuple[float, float]:
